@@ -1,0 +1,62 @@
+# bpmcal: bonded-particle model calibration and grooved-wheel discharge simulation.
+cmake_minimum_required(VERSION 3.25)
+project(bpmcal VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BPMCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BPMCAL_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(BPMCAL_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+
+# Warnings for our own targets only (see bpmcal_target_defaults).
+function(bpmcal_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(BPMCAL_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+if(BPMCAL_SANITIZE)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies, all from Debian 12 packages (scripts/setup installs them).
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode kinsol nvecserial sunlinsoldense sunmatrixdense)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED)
+find_package(MPI COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Version and git hash for manifests.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE BPMCAL_GIT_HASH
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BPMCAL_GIT_HASH)
+  set(BPMCAL_GIT_HASH "unknown")
+endif()
+configure_file(bond_model/include/bond_model/version.h.in
+  ${CMAKE_BINARY_DIR}/generated/bond_model/version.h @ONLY)
+
+add_subdirectory(bond_model)
+add_subdirectory(calibration)
+add_subdirectory(discharge)
+add_subdirectory(apps)
+
+if(BPMCAL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(BPMCAL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

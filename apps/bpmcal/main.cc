@@ -1,0 +1,42 @@
+// bpmcal: calibrate bonded-particle models of agglomerated fertilizer and simulate spiral
+// grooved-wheel discharge. Subcommands are registered from cmd_*.cc (see command.h).
+#include <algorithm>
+#include <iostream>
+
+#include "bond_model/error.h"
+#include "bond_model/version.h"
+#include "command.h"
+
+namespace bpmcal {
+std::vector<CommandEntry>& CommandRegistry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+}  // namespace bpmcal
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "bpmcal: bonded-particle model calibration for agglomerated fertilizer and spiral "
+      "grooved-wheel discharge simulation.\n"
+      "Exit codes: 0 ok, 2 bad input, 1 failure."};
+  app.set_version_flag("--version", std::string("bpmcal ") + bpm::kVersion + " (" +
+                                        bpm::kGitHash + ")");
+  app.require_subcommand(1);
+  auto& registry = bpmcal::CommandRegistry();
+  std::stable_sort(registry.begin(), registry.end(),
+                   [](const auto& a, const auto& b) { return a.order < b.order; });
+  for (const auto& entry : registry) entry.add(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const bpm::Error& e) {
+    std::cerr << "bpmcal: error: " << e.what() << "\n";
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::cerr << "bpmcal: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+# bond_model: the DEM engine (spheres, Hertz-Mindlin, parallel bonds, walls, I/O).
+file(GLOB BOND_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(bpm_bond_model ${BOND_MODEL_SOURCES})
+add_library(bpmcal::bond_model ALIAS bpm_bond_model)
+target_include_directories(bpm_bond_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  ${HDF5_INCLUDE_DIRS})
+target_link_libraries(bpm_bond_model PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+  PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+bpmcal_target_defaults(bpm_bond_model)

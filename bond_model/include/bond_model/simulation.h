@@ -1,0 +1,165 @@
+// The DEM engine: spheres, Hertz-Mindlin contacts, parallel bonds, planes and moving meshes,
+// velocity-Verlet integration. One class, one step loop (Simulation::Step in simulation.cc).
+//
+// Determinism: forces are computed per pair/bond/wall contact into separate slots and gathered
+// per particle in a fixed order, so results are bitwise identical for any thread count.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bond_model/bond_law.h"
+#include "bond_model/contact_law.h"
+#include "bond_model/material.h"
+#include "bond_model/particles.h"
+#include "bond_model/wall.h"
+
+namespace bpm {
+
+struct SimulationOptions {
+  double dt = 2e-6;                        // s, time step
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);    // m/s^2
+  double skin = 0.0;                       // m, Verlet skin; <= 0: 0.25 x the largest diameter
+  int threads = 0;                         // OpenMP threads; 0: the OpenMP default
+  double max_overlap_fraction = 0.5;       // blow-up when overlap > this x the smaller radius
+  ContactOptions contact;                  // normal force clipping
+  bool auto_bond = false;                  // form bonds when t reaches bonds.creation_time
+  BondParameters bonds;                    // the one bond law of the run
+
+  bool IsValid(std::string* error) const;
+};
+
+// One broken bond, as the breakage log records it.
+struct BreakageEvent {
+  double time;          // s
+  int bond, i, j;       // bond index and its two particles
+  Vec3 position;        // m, bond contact point
+  BondFailure mode;
+  double sigma, tau;    // Pa, stresses at failure
+};
+
+struct WallLoad {
+  Vec3 force = Vec3::Zero();   // N, on the wall, from all particles
+  Vec3 torque = Vec3::Zero();  // N m, about the wall's (moving) rotation point
+};
+
+// Time-step limits of the current scene (physics.md §4).
+struct TimeStepReport {
+  double rayleigh = 0.0;     // s, Rayleigh time of the smallest sphere
+  double hertz = 0.0;        // s, Hertz contact duration at the reference speed
+  double bond = 0.0;         // s, 0.1-0.2 sqrt(m/k) style bond limit (inf if no bonds)
+  double reference_speed;    // m/s, the impact speed used for `hertz`
+  double recommended = 0.0;  // s, min(0.2 T_R, T_H/10, bond limit)
+  std::string Report(double dt) const;
+};
+
+class Simulation {
+ public:
+  Simulation(MaterialTable materials, SimulationOptions options);
+
+  int AddParticle(const ParticleSpec& spec);
+  int AddWall(const Wall& wall);
+  int AddBond(int i, int j);  // a bond between i and j now, stress-free
+  // Bonds every pair whose contact spheres overlap (same group when groups >= 0); returns count.
+  int FormBonds();
+  void Deactivate(int i);  // removes a sphere from the simulation (its bonds break silently)
+
+  void Step();
+  // Steps until time >= t_end; calls observer after every step (return false to stop).
+  void RunUntil(double t_end, const std::function<bool(const Simulation&)>& observer = {});
+
+  double time() const { return time_; }
+  long long step_count() const { return steps_; }
+  const SimulationOptions& options() const { return options_; }
+  SimulationOptions& mutable_options() { return options_; }
+  const MaterialTable& materials() const { return materials_; }
+  const Particles& particles() const { return p_; }
+  Particles& mutable_particles() { return p_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  Wall& mutable_wall(int k) { return walls_[k]; }
+  const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+  const std::vector<BondState>& bonds() const { return bonds_; }
+  std::vector<BondState>& mutable_bonds() { return bonds_; }
+  const std::vector<BreakageEvent>& breakage_log() const { return breakage_; }
+  int broken_bond_count() const;
+  bool bonds_formed() const { return bonds_formed_; }
+  int contact_count() const { return contacts_; }
+  double kinetic_energy() const;      // J, translational + rotational
+  double bond_energy() const;         // J, elastic energy stored in intact bonds
+  long long neighbor_builds() const { return builds_; }
+  TimeStepReport TimeStepLimits(double reference_speed = 1.0) const;
+  // Number of particle-particle pairs in the neighbour list (for diagnostics).
+  std::size_t neighbor_pairs() const { return pair_i_.size(); }
+
+  // Internal state for checkpoint/restart: contact histories keyed by pair.
+  struct PairHistory { int i, j; ContactHistory h; };
+  std::vector<PairHistory> ExportContactHistory() const;
+
+ private:
+  void Prepare();
+  void BuildNeighbors();
+  bool NeedRebuild() const;
+  void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
+  void ComputePairForces(double dt);
+  void ComputeBondForces(double dt);
+  void ComputeWallForces(double dt);
+  void BuildMeshIndex();
+  void GatherForces();
+  void CheckOverlap(int i, int j, double overlap) const;
+  [[noreturn]] void BlowUp(int i, const std::string& what) const;
+
+  MaterialTable materials_;
+  SimulationOptions options_;
+  Particles p_;
+  std::vector<Wall> walls_;
+  std::vector<WallLoad> wall_loads_;
+  std::vector<BondState> bonds_;
+  std::vector<BreakageEvent> breakage_;
+  double time_ = 0.0;
+  long long steps_ = 0;
+  long long builds_ = 0;
+  bool prepared_ = false;
+  bool bonds_formed_ = false;
+  int contacts_ = 0;
+  double skin_ = 0.0;
+  double max_radius_ = 0.0;
+
+  // Neighbour list (half list, i < j), with contact history and per-step results per pair.
+  std::vector<int> pair_i_, pair_j_;
+  std::vector<ContactHistory> pair_hist_;
+  std::vector<std::uint8_t> pair_touch_;
+  std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
+  std::vector<int> pair_start_;          // CSR by i into the pair arrays (size N+1)
+  std::vector<int> adj_start_, adj_;     // per particle: pair index*2 + (0: is i, 1: is j)
+  std::vector<Vec3> x_at_build_;
+  double wall_time_at_build_ = 0.0;
+
+  // Bonds: per-step results and per-particle adjacency.
+  std::vector<Vec3> bond_f_, bond_ti_, bond_tj_;
+  std::vector<int> bond_adj_start_, bond_adj_;
+
+  // Wall contacts: fixed slots per particle.
+  static constexpr int kWallSlots = 8;
+  struct WallSlot {
+    int wall = -1, tri = -1;
+    ContactHistory h;
+    Vec3 force_on_wall = Vec3::Zero();
+    Vec3 torque_on_wall = Vec3::Zero();
+  };
+  std::vector<WallSlot> wall_slots_;      // N * kWallSlots
+  std::vector<std::uint8_t> wall_nslots_;
+  std::vector<Vec3> wall_f_, wall_t_;     // per particle: total wall force/torque on it
+  // Mesh candidates per particle (CSR), built with the neighbour list.
+  std::vector<int> tri_start_;
+  std::vector<std::pair<int, int>> tri_;  // (wall, triangle)
+  struct MeshIndex;
+  std::vector<std::shared_ptr<MeshIndex>> mesh_index_;  // per wall (null for planes)
+  double wall_reach_speed_ = 0.0;  // m/s, fastest wall-point speed (for the rebuild test)
+
+  // Blow-up detection (first offending pair found in the pair pass).
+  mutable int blow_i_ = -1, blow_j_ = -1;
+  mutable double blow_ratio_ = 0.0;
+};
+
+}  // namespace bpm

@@ -1,0 +1,333 @@
+// Force computation of one step: pairs, bonds and walls each write into their own slots in
+// parallel; GatherForces then sums every particle's slots in a fixed order, so the result does
+// not depend on the number of threads.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "bond_model/error.h"
+#include "bond_model/simulation.h"
+#include "bond_model/triangle_geometry.h"
+
+namespace bpm {
+
+void Simulation::ComputeForces(double dt) {
+  ComputePairForces(dt);
+  ComputeBondForces(dt);
+  ComputeWallForces(dt);
+  GatherForces();
+  if (blow_i_ >= 0) {
+    std::ostringstream s;
+    s << "an overlap of " << blow_ratio_ << " x the smaller radius (limit "
+      << options_.max_overlap_fraction << ") between particle " << blow_i_ << " and "
+      << (blow_j_ >= 0 ? "particle " + std::to_string(blow_j_) : std::string("a wall"));
+    const int i = blow_i_;
+    blow_i_ = -1;
+    BlowUp(i, s.str());
+  }
+}
+
+void Simulation::CheckOverlap(int i, int j, double overlap) const {
+  const double r = j >= 0 ? std::min(p_.radius[i], p_.radius[j]) : p_.radius[i];
+  const double ratio = overlap / r;
+  if (ratio > options_.max_overlap_fraction) {
+#pragma omp critical(bpm_blowup)
+    if (blow_i_ < 0 || i < blow_i_) {
+      blow_i_ = i;
+      blow_j_ = j;
+      blow_ratio_ = ratio;
+    }
+  }
+}
+
+void Simulation::ComputePairForces(double dt) {
+  const int np = static_cast<int>(pair_i_.size());
+  int contacts = 0;
+#pragma omp parallel for schedule(static) reduction(+ : contacts)
+  for (int k = 0; k < np; ++k) {
+    const int i = pair_i_[k], j = pair_j_[k];
+    const Vec3 d = p_.x[j] - p_.x[i];
+    const double rsum = p_.radius[i] + p_.radius[j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= rsum * rsum || !p_.active[i] || !p_.active[j]) {
+      if (pair_touch_[k]) {
+        pair_touch_[k] = 0;
+        pair_hist_[k] = ContactHistory{};  // history erased when the bodies separate
+        pair_f_[k].setZero();
+        pair_ti_[k].setZero();
+        pair_tj_[k].setZero();
+      }
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const Vec3 n = d / dist;
+    const double overlap = rsum - dist;
+    CheckOverlap(i, j, overlap);
+    ContactInput in;
+    in.normal = n;
+    in.overlap = overlap;
+    in.arm_i = p_.radius[i] - 0.5 * overlap;
+    in.arm_j = p_.radius[j] - 0.5 * overlap;
+    in.r_star = p_.radius[i] * p_.radius[j] / rsum;
+    in.m_star = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+    const Vec3 xc_i = in.arm_i * n, xc_j = -in.arm_j * n;  // contact point from each centre
+    in.v_rel = (p_.v[j] + p_.w[j].cross(xc_j)) - (p_.v[i] + p_.w[i].cross(xc_i));
+    in.omega_i = p_.w[i];
+    in.omega_j = p_.w[j];
+    in.dt = dt;
+    const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
+    const ContactOutput out = ComputeContact(c, in, &pair_hist_[k], options_.contact);
+    pair_touch_[k] = 1;
+    pair_f_[k] = out.force_on_j;
+    pair_ti_[k] = out.torque_on_i;
+    pair_tj_[k] = out.torque_on_j;
+    ++contacts;
+  }
+  contacts_ = contacts;
+}
+
+void Simulation::ComputeBondForces(double dt) {
+  const int nb = static_cast<int>(bonds_.size());
+  if (nb == 0) return;
+  if (static_cast<int>(bond_f_.size()) != nb) {
+    bond_f_.assign(nb, Vec3::Zero());
+    bond_ti_.assign(nb, Vec3::Zero());
+    bond_tj_.assign(nb, Vec3::Zero());
+  }
+  std::vector<BondOutput> failed(nb);
+  std::vector<std::uint8_t> broke(nb, 0);
+  const BondParameters& bp = options_.bonds;
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < nb; ++b) {
+    BondState& s = bonds_[b];
+    if (s.broken || !p_.active[s.i] || !p_.active[s.j]) {
+      bond_f_[b].setZero();
+      bond_ti_[b].setZero();
+      bond_tj_[b].setZero();
+      continue;
+    }
+    BondInput in{p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i], p_.w[s.j],
+                 p_.radius[s.i], p_.radius[s.j], dt};
+    const BondOutput out = UpdateBond(bp, in, &s);
+    bond_f_[b] = out.force_on_j;
+    bond_ti_[b] = out.torque_on_i;
+    bond_tj_[b] = out.torque_on_j;
+    if (out.failure != BondFailure::kNone) {
+      broke[b] = 1;
+      failed[b] = out;
+    }
+  }
+  for (int b = 0; b < nb; ++b)
+    if (broke[b])
+      breakage_.push_back({time_, b, bonds_[b].i, bonds_[b].j, failed[b].contact_point,
+                           failed[b].failure, failed[b].sigma, failed[b].tau});
+}
+
+namespace {
+
+struct MeshHit {
+  int wall, tri;
+  TriangleFeature feature;
+  Vec3 point_body;  // closest point, body frame
+  double dist;
+};
+
+// An edge/vertex hit is dropped when a face hit of the same wall has a triangle that shares that
+// edge/vertex, or when an accepted hit already has the same closest point: the contact with a
+// smooth or convex surface is then counted once (physics.md §2 asks no double counting).
+bool SharesFeature(const TriMesh& m, const MeshHit& h, int other_tri) {
+  const auto& t = m.triangles[h.tri];
+  const auto& o = m.triangles[other_tri];
+  auto has = [&](int v) { return v == o[0] || v == o[1] || v == o[2]; };
+  switch (h.feature) {
+    case TriangleFeature::kEdge01: return has(t[0]) && has(t[1]);
+    case TriangleFeature::kEdge12: return has(t[1]) && has(t[2]);
+    case TriangleFeature::kEdge20: return has(t[2]) && has(t[0]);
+    case TriangleFeature::kVertex0: return has(t[0]);
+    case TriangleFeature::kVertex1: return has(t[1]);
+    case TriangleFeature::kVertex2: return has(t[2]);
+    default: return false;
+  }
+}
+
+}  // namespace
+
+void Simulation::ComputeWallForces(double dt) {
+  const int n = p_.size();
+  if (static_cast<int>(wall_nslots_.size()) != n) {
+    wall_slots_.resize(static_cast<std::size_t>(n) * kWallSlots);
+    wall_nslots_.resize(n, 0);
+  }
+  wall_f_.assign(n, Vec3::Zero());
+  wall_t_.assign(n, Vec3::Zero());
+  const int nw = static_cast<int>(walls_.size());
+  if (nw == 0) return;
+  // Wall poses at this time, once per step.
+  std::vector<Mat3> rot(nw);
+  std::vector<Vec3> plane_p(nw), plane_n(nw), centre(nw), omega(nw);
+  for (int w = 0; w < nw; ++w) {
+    rot[w] = walls_[w].Rotation(time_);
+    plane_p[w] = walls_[w].PlanePoint(time_);
+    plane_n[w] = walls_[w].PlaneNormal(time_);
+    centre[w] = walls_[w].motion.rotation_point + walls_[w].Translation(time_);
+    omega[w] = walls_[w].AngularVelocity(time_);
+  }
+  bool overflow = false;
+#pragma omp parallel
+  {
+    std::vector<MeshHit> hits;
+    WallSlot fresh[kWallSlots];
+#pragma omp for schedule(static) reduction(|| : overflow)
+    for (int i = 0; i < n; ++i) {
+      WallSlot* slots = &wall_slots_[static_cast<std::size_t>(i) * kWallSlots];
+      int nfresh = 0;
+      if (!p_.active[i] || p_.fixed[i]) {
+        wall_nslots_[i] = 0;
+        continue;
+      }
+      const Vec3 xi = p_.x[i];
+      const double ri = p_.radius[i];
+      // Candidate contacts: (wall, tri, unit normal i->wall in world, overlap).
+      hits.clear();
+      for (int w = 0; w < nw; ++w) {
+        if (walls_[w].type != WallType::kPlane) continue;
+        const double dist = (xi - plane_p[w]).dot(plane_n[w]);
+        if (dist < ri) hits.push_back({w, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
+      }
+      for (int q = tri_start_[i]; q < tri_start_[i + 1]; ++q) {
+        const auto [w, t] = tri_[q];
+        const Wall& wall = walls_[w];
+        const TriMesh& m = *wall.mesh;
+        const Vec3 xb = rot[w].transpose() * (xi - centre[w]) + wall.motion.rotation_point;
+        const ClosestPoint cp =
+            ClosestPointOnTriangle(xb, m.Vertex(t, 0), m.Vertex(t, 1), m.Vertex(t, 2));
+        const double dist = (xb - cp.point).norm();
+        if (dist < ri && dist > 0.0) hits.push_back({w, t, cp.feature, cp.point, dist});
+      }
+      // Faces first, then edges/vertices, each by distance: the dedup below keeps the best.
+      std::stable_sort(hits.begin(), hits.end(), [](const MeshHit& a, const MeshHit& b) {
+        const bool fa = a.feature == TriangleFeature::kFace, fb = b.feature == TriangleFeature::kFace;
+        if (fa != fb) return fa;
+        return a.dist < b.dist;
+      });
+      int accepted[kWallSlots * 4];
+      int nacc = 0;
+      for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
+        const MeshHit& hit = hits[h];
+        bool dup = false;
+        if (hit.tri >= 0) {
+          for (int a = 0; a < nacc && !dup; ++a) {
+            const MeshHit& o = hits[accepted[a]];
+            if (o.wall != hit.wall || o.tri < 0) continue;
+            if ((o.point_body - hit.point_body).squaredNorm() < 1e-24) dup = true;
+            else if (hit.feature != TriangleFeature::kFace && o.feature == TriangleFeature::kFace &&
+                     SharesFeature(*walls_[hit.wall].mesh, hit, o.tri))
+              dup = true;
+          }
+        }
+        if (dup) continue;
+        if (nacc == kWallSlots) {
+          overflow = true;
+          break;
+        }
+        accepted[nacc++] = h;
+      }
+      for (int a = 0; a < nacc; ++a) {
+        const MeshHit& hit = hits[accepted[a]];
+        const int w = hit.wall;
+        Vec3 nrm;  // from the particle towards the wall
+        if (hit.tri < 0) {
+          nrm = -plane_n[w];
+        } else {
+          const Vec3 xb = rot[w].transpose() * (xi - centre[w]) + walls_[w].motion.rotation_point;
+          nrm = rot[w] * ((hit.point_body - xb) / hit.dist);
+        }
+        const double overlap = ri - hit.dist;
+        CheckOverlap(i, -1, overlap);
+        ContactInput in;
+        in.normal = nrm;
+        in.overlap = overlap;
+        in.arm_i = ri - 0.5 * overlap;
+        in.arm_j = 0.0;
+        in.r_star = ri;
+        in.m_star = p_.mass[i];
+        const Vec3 xc = xi + in.arm_i * nrm;
+        in.v_rel = walls_[w].VelocityAt(xc, time_) - (p_.v[i] + p_.w[i].cross(in.arm_i * nrm));
+        in.omega_i = p_.w[i];
+        in.omega_j = omega[w];
+        in.dt = dt;
+        WallSlot& s = fresh[nfresh++];
+        s.wall = w;
+        s.tri = hit.tri;
+        s.h = ContactHistory{};
+        for (int o = 0; o < wall_nslots_[i]; ++o)
+          if (slots[o].wall == w && slots[o].tri == hit.tri) {
+            s.h = slots[o].h;
+            break;
+          }
+        const PairCoefficients& c = materials_.pair(p_.material[i], walls_[w].material);
+        const ContactOutput out = ComputeContact(c, in, &s.h, options_.contact);
+        s.force_on_wall = out.force_on_j;
+        s.torque_on_wall = (xc - centre[w]).cross(out.force_on_j);
+        wall_f_[i] -= out.force_on_j;
+        wall_t_[i] += out.torque_on_i;
+      }
+      for (int a = 0; a < nfresh; ++a) slots[a] = fresh[a];
+      wall_nslots_[i] = static_cast<std::uint8_t>(nfresh);
+    }
+  }
+  if (overflow) ThrowSimulation("a particle touches more than 8 wall features at t = " +
+                                std::to_string(time_) + " s: mesh too fine for the spheres?");
+}
+
+void Simulation::GatherForces() {
+  const int n = p_.size();
+  const Vec3 g = options_.gravity;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (!p_.active[i]) {
+      p_.f[i].setZero();
+      p_.tq[i].setZero();
+      continue;
+    }
+    Vec3 f = p_.mass[i] * g + wall_f_[i];
+    Vec3 t = wall_t_[i];
+    for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
+      const int k = adj_[a] >> 1;
+      if (!pair_touch_[k]) continue;
+      if (adj_[a] & 1) {
+        f += pair_f_[k];
+        t += pair_tj_[k];
+      } else {
+        f -= pair_f_[k];
+        t += pair_ti_[k];
+      }
+    }
+    if (!bond_adj_start_.empty())
+      for (int a = bond_adj_start_[i]; a < bond_adj_start_[i + 1]; ++a) {
+        const int b = bond_adj_[a] >> 1;
+        if (bond_adj_[a] & 1) {
+          f += bond_f_[b];
+          t += bond_tj_[b];
+        } else {
+          f -= bond_f_[b];
+          t += bond_ti_[b];
+        }
+      }
+    p_.f[i] = f;
+    p_.tq[i] = t;
+  }
+  // Wall loads, summed in particle order.
+  for (auto& l : wall_loads_) l = WallLoad{};
+  if (!walls_.empty())
+    for (int i = 0; i < n; ++i)
+      for (int s = 0; s < wall_nslots_[i]; ++s) {
+        const WallSlot& slot = wall_slots_[static_cast<std::size_t>(i) * kWallSlots + s];
+        wall_loads_[slot.wall].force += slot.force_on_wall;
+        wall_loads_[slot.wall].torque += slot.torque_on_wall;
+      }
+}
+
+}  // namespace bpm
