@@ -17,6 +17,9 @@
 
 namespace bpm {
 
+// Loops over fewer items than this run on one thread: a parallel region costs more than it saves.
+inline constexpr int kParallelMin = 256;
+
 struct SimulationOptions {
   double dt = 2e-6;                        // s, time step
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);    // m/s^2
