@@ -172,7 +172,7 @@ void Simulation::Step() {
   if (!prepared_) Prepare();
   const double dt = options_.dt;
   const int n = p_.size();
-#pragma omp parallel for if (n > kParallelMin) schedule(static)
+#pragma omp parallel for if (Parallel()) schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i] || p_.fixed[i]) continue;
     p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * p_.f[i];
@@ -189,7 +189,7 @@ void Simulation::Step() {
   if (NeedRebuild()) BuildNeighbors();
   ComputeForces(dt);
   int bad = -1;
-#pragma omp parallel for if (n > kParallelMin) schedule(static) reduction(max : bad)
+#pragma omp parallel for if (Parallel()) schedule(static) reduction(max : bad)
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i] || p_.fixed[i]) continue;
     p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * p_.f[i];

@@ -45,7 +45,7 @@ void Simulation::CheckOverlap(int i, int j, double overlap) const {
 void Simulation::ComputePairForces(double dt) {
   const int np = static_cast<int>(pair_i_.size());
   int contacts = 0;
-#pragma omp parallel for if (np > kParallelMin) schedule(static) reduction(+ : contacts)
+#pragma omp parallel for if (Parallel()) schedule(static) reduction(+ : contacts)
   for (int k = 0; k < np; ++k) {
     const int i = pair_i_[k], j = pair_j_[k];
     const Vec3 d = p_.x[j] - p_.x[i];
@@ -99,7 +99,7 @@ void Simulation::ComputeBondForces(double dt) {
   std::vector<BondOutput> failed(nb);
   std::vector<std::uint8_t> broke(nb, 0);
   const BondParameters& bp = options_.bonds;
-#pragma omp parallel for if (nb > kParallelMin) schedule(static)
+#pragma omp parallel for if (Parallel()) schedule(static)
   for (int b = 0; b < nb; ++b) {
     BondState& s = bonds_[b];
     if (s.broken || !p_.active[s.i] || !p_.active[s.j]) {
@@ -175,7 +175,7 @@ void Simulation::ComputeWallForces(double dt) {
     omega[w] = walls_[w].AngularVelocity(time_);
   }
   bool overflow = false;
-#pragma omp parallel if (n > kParallelMin)
+#pragma omp parallel if (Parallel())
   {
     std::vector<MeshHit> hits;
     WallSlot fresh[kWallSlots];
@@ -285,7 +285,7 @@ void Simulation::ComputeWallForces(double dt) {
 void Simulation::GatherForces() {
   const int n = p_.size();
   const Vec3 g = options_.gravity;
-#pragma omp parallel for if (n > kParallelMin) schedule(static)
+#pragma omp parallel for if (Parallel()) schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i]) {
       p_.f[i].setZero();

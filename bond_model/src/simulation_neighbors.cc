@@ -101,7 +101,7 @@ void Simulation::BuildMeshIndex() {
 bool Simulation::NeedRebuild() const {
   const int n = p_.size();
   double dmax2 = 0.0;
-#pragma omp parallel for if (n > kParallelMin) schedule(static) reduction(max : dmax2)
+#pragma omp parallel for if (Parallel()) schedule(static) reduction(max : dmax2)
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i]) continue;
     dmax2 = std::max(dmax2, (p_.x[i] - x_at_build_[i]).squaredNorm());
@@ -135,7 +135,7 @@ void Simulation::BuildNeighbors() {
       if ((p_.x[j] - xi).squaredNorm() < cut * cut) emit(j);
     });
   };
-#pragma omp parallel for if (n > kParallelMin) schedule(dynamic, 64)
+#pragma omp parallel for if (Parallel()) schedule(dynamic, 64)
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i]) continue;
     int c = 0;
@@ -149,7 +149,7 @@ void Simulation::BuildNeighbors() {
   pair_j_.assign(np, 0);
   pair_hist_.assign(np, ContactHistory{});
   pair_touch_.assign(np, 0);
-#pragma omp parallel for if (n > kParallelMin) schedule(dynamic, 64)
+#pragma omp parallel for if (Parallel()) schedule(dynamic, 64)
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i]) continue;
     int k = pair_start_[i];
@@ -206,7 +206,7 @@ void Simulation::BuildNeighbors() {
   // Mesh triangle candidates per particle (body-frame queries).
   std::vector<int> tcount(n + 1, 0);
   std::vector<std::vector<std::pair<int, int>>> local(n);
-#pragma omp parallel if (n > kParallelMin)
+#pragma omp parallel if (Parallel())
   {
     std::vector<int> cand;
 #pragma omp for schedule(dynamic, 64)

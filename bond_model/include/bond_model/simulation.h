@@ -17,8 +17,9 @@
 
 namespace bpm {
 
-// Loops over fewer items than this run on one thread: a parallel region costs more than it saves.
-inline constexpr int kParallelMin = 256;
+// Scenes with fewer spheres than this run on one thread: for small systems the parallel regions
+// of a step cost more than they save.
+inline constexpr int kParallelMin = 512;
 
 struct SimulationOptions {
   double dt = 2e-6;                        // s, time step
@@ -101,6 +102,7 @@ class Simulation {
 
  private:
   void Prepare();
+  bool Parallel() const { return p_.size() > kParallelMin; }
   void BuildNeighbors();
   bool NeedRebuild() const;
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history

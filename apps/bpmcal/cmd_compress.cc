@@ -1,0 +1,96 @@
+// bpmcal compress: the texture-analyser compression test of a saved (or freshly built) block.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "bond_model/atomic_file.h"
+#include "bond_model/error.h"
+#include "bond_model/paper_defaults.h"
+#include "calibration/bond_file.h"
+#include "calibration/compression.h"
+#include "calibration/compression_config.h"
+#include "calibration/compression_report.h"
+#include "command.h"
+#include "progress.h"
+
+namespace {
+
+struct CompressArgs {
+  std::string config, bonds, block, out, method = "accelerated";
+  double speed_mm_min = 5.0, speed_factor = 0.0, max_displacement_mm = 0.0;
+  int threads = 0;
+  std::uint64_t seed = 1;
+  bool rate_check = false;
+};
+
+void AddCompressCommand(CLI::App& app) {
+  auto a = std::make_shared<CompressArgs>();
+  auto* sub = app.add_subcommand("compress", "Uniaxial compression of a fertilizer block between "
+                                             "plates (TA.XT plus, 5 mm/min): force vs time");
+  sub->add_option("--config", a->config, "Compression config (TOML, [compression] table)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--bonds", a->bonds, "Bond parameters ([bonds] TOML; default: Table 1)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--block", a->block, "Block file from `bpmcal block` (default: build one)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--seed", a->seed, "Seed of the block built when --block is not given");
+  sub->add_option("--method", a->method, "explicit | accelerated")->capture_default_str();
+  sub->add_option("--speed-factor", a->speed_factor, "Accelerated: platen speed multiplier");
+  sub->add_option("--max-displacement", a->max_displacement_mm, "End after this platen travel (mm)");
+  sub->add_flag("--rate-check", a->rate_check, "Accelerated: also run at half the speed and report "
+                                               "the difference (quasi-static check)");
+  sub->add_option("--threads", a->threads, "OpenMP threads (0: default)");
+  sub->add_option("--out", a->out, "Output folder")->required();
+  sub->callback([a] {
+    bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
+                                                  : bpm::ReadCompressionConfig(a->config);
+    if (a->method == "explicit") o.method = bpm::CompressionMethod::kExplicit;
+    else if (a->method == "accelerated") o.method = bpm::CompressionMethod::kAccelerated;
+    else bpm::ThrowInput("--method: expected explicit or accelerated, got " + a->method);
+    if (o.method == bpm::CompressionMethod::kAccelerated && o.speed_factor == 1.0)
+      o.speed_factor = bpm::kDefaultSpeedFactor;
+    if (a->speed_factor > 0) o.speed_factor = a->speed_factor;
+    if (a->max_displacement_mm > 0) o.max_displacement = a->max_displacement_mm * 1e-3;
+    if (a->threads > 0) o.threads = a->threads;
+    std::string why;
+    if (!o.IsValid(&why)) bpm::ThrowInput("compression options: " + why);
+    const bpm::BondParameters bonds =
+        a->bonds.empty() ? bpm::paper::Table1Bonds() : bpm::ReadBondFile(a->bonds);
+    bpm::Block block;
+    if (a->block.empty()) {
+      bpm::BlockOptions bo;
+      bo.seed = a->seed;
+      bo.threads = o.threads;
+      bpmcal::Progress p("block");
+      block = bpm::BuildBlock(bo, [&](double f, const std::string& m) { p.Update(f, m); });
+    } else {
+      block = bpm::LoadBlock(a->block);
+    }
+    bpmcal::Progress progress("compress");
+    auto report = [&](double f, const bpm::CompressionResult& r) {
+      char msg[128];
+      std::snprintf(msg, sizeof msg, "d = %.3f mm, F = %.3f N, peak %.3f N",
+                    r.displacement_m.empty() ? 0.0 : r.displacement_m.back() * 1e3,
+                    r.force_N.empty() ? 0.0 : r.force_N.back(), r.peak_force);
+      progress.Update(f, msg);
+    };
+    const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report);
+    progress.Done();
+    std::optional<bpm::CompressionResult> half;
+    if (a->rate_check && o.method == bpm::CompressionMethod::kAccelerated) {
+      bpm::CompressionOptions o2 = o;
+      o2.speed_factor = o.speed_factor / 2;
+      bpmcal::Progress p2("compress (half speed)");
+      half = bpm::RunCompression(block, bonds, o2, [&](double f, const bpm::CompressionResult&) {
+        p2.Update(f, "");
+      });
+    }
+    bpm::WriteCompressionOutputs(a->out, block, bonds, o, r, half);
+    std::cout << bpm::CompressionBrief(r, half) << "compress: results in " << a->out << "\n";
+  });
+}
+
+BPMCAL_REGISTER_COMMAND(30, AddCompressCommand);
+
+}  // namespace

@@ -1,0 +1,178 @@
+#include "calibration/compression.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "bond_model/error.h"
+#include "bond_model/paper_defaults.h"
+#include "bond_model/simulation.h"
+
+namespace bpm {
+
+bool CompressionOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(platen_speed > 0.0)) return fail("platen_speed must be > 0 m/s");
+  if (!(speed_factor >= 1.0)) return fail("speed_factor must be >= 1");
+  if (!(density_scale >= 1.0)) return fail("density_scale must be >= 1");
+  if (platen_material != "steel" && platen_material != "pla")
+    return fail("platen_material must be \"steel\" or \"pla\", got \"" + platen_material + "\"");
+  if (!(trigger_force >= 0.0)) return fail("trigger_force must be >= 0 N");
+  if (!(max_displacement > 0.0)) return fail("max_displacement must be > 0 m");
+  if (!(drop_fraction >= 0.0 && drop_fraction < 1.0)) return fail("drop_fraction must be in [0, 1)");
+  if (!(sample_displacement > 0.0)) return fail("sample_displacement must be > 0 m");
+  if (!(dt > 0.0)) return fail("dt must be > 0 s");
+  return true;
+}
+
+namespace {
+
+// Least-squares slope through the points up to 30 % of the peak force.
+double InitialStiffness(const CompressionResult& r) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < r.force_N.size(); ++k) {
+    if (r.displacement_m[k] > r.displacement_at_peak || r.force_N[k] > 0.3 * r.peak_force) break;
+    const double x = r.displacement_m[k], y = r.force_N[k];
+    sx += x; sy += y; sxx += x * x; sxy += x * y;
+    ++n;
+  }
+  if (n < 2) return 0.0;
+  const double den = n * sxx - sx * sx;
+  return den > 0 ? (n * sxy - sx * sy) / den : 0.0;
+}
+
+double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (x.empty()) return 0.0;
+  if (at <= x.front()) return y.front();
+  if (at >= x.back()) return y.back();
+  const auto it = std::upper_bound(x.begin(), x.end(), at);
+  const std::size_t k = it - x.begin();
+  const double t = (at - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + t * (y[k] - y[k - 1]);
+}
+
+}  // namespace
+
+CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
+                                 const CompressionOptions& o, const CompressionProgress& progress) {
+  std::string error;
+  if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const bool accel = o.method == CompressionMethod::kAccelerated;
+  const double density_scale = accel ? o.density_scale : 1.0;
+
+  MaterialTable mats;
+  Material urea = paper::Urea();
+  urea.density *= density_scale;
+  mats.AddMaterial(urea);
+  mats.AddMaterial(paper::Steel());
+  mats.AddMaterial(paper::Pla());
+  mats.SetInteraction(paper::UreaUrea());
+  mats.SetInteraction(paper::UreaSteel());
+  mats.SetInteraction(paper::UreaPla());
+
+  SimulationOptions so;
+  so.dt = o.dt * std::sqrt(density_scale);
+  so.threads = o.threads;
+  so.bonds = bonds;
+  so.gravity = o.gravity ? Vec3(0, 0, -9.81) : Vec3::Zero();
+  Simulation sim(mats, so);
+  for (int i = 0; i < block.size(); ++i) {
+    ParticleSpec s;
+    s.radius = block.radii[i];
+    s.material = 0;
+    s.position = block.positions[i];
+    s.group = 0;
+    sim.AddParticle(s);
+  }
+  for (const auto& b : block.bonds) sim.AddBond(b[0], b[1]);
+  const int plate_mat = mats.Index(o.platen_material);
+  Wall bottom;
+  bottom.name = "bottom_plate";
+  bottom.material = plate_mat;
+  bottom.point = Vec3::Zero();
+  bottom.normal = Vec3::UnitZ();
+  sim.AddWall(bottom);
+  const double v = o.SimulatedSpeed();
+  Wall platen;
+  platen.name = "platen";
+  platen.material = plate_mat;
+  platen.point = Vec3(0, 0, block.height());
+  platen.normal = -Vec3::UnitZ();
+  platen.motion.velocity = Vec3(0, 0, -v);
+  const int platen_id = sim.AddWall(platen);
+
+  CompressionResult r;
+  r.method = accel ? "accelerated" : "explicit";
+  r.bonds_formed = static_cast<int>(block.bonds.size());
+  const long long sample_steps =
+      std::max<long long>(1, std::llround(o.sample_displacement / (v * so.dt)));
+  double travel_at_trigger = -1.0;
+  const double real_speed = o.platen_speed;
+  double last_report = 0.0;
+  for (;;) {
+    sim.Step();
+    if (sim.step_count() % sample_steps != 0) continue;
+    const double travel = v * sim.time();
+    const double f = sim.wall_loads()[platen_id].force.z();
+    if (travel_at_trigger < 0.0) {
+      if (f <= o.trigger_force) {
+        if (travel > 0.5 * block.height())
+          ThrowSimulation("compression: the platen travelled half the block height without "
+                          "reaching the trigger force");
+        continue;
+      }
+      travel_at_trigger = travel;
+    }
+    const double d = travel - travel_at_trigger;
+    r.displacement_m.push_back(d);
+    r.time_s.push_back(d / real_speed);  // the instrument's time axis
+    r.force_N.push_back(f);
+    if (f > r.peak_force) {
+      r.peak_force = f;
+      r.time_at_peak = d / real_speed;
+      r.displacement_at_peak = d;
+    }
+    if (progress && d - last_report > 0.02 * o.max_displacement) {
+      last_report = d;
+      progress(d / o.max_displacement, r);
+    }
+    if (d >= o.max_displacement) break;
+    if (o.drop_fraction > 0.0 && r.displacement_at_peak < d && f < o.drop_fraction * r.peak_force)
+      break;
+  }
+  r.initial_stiffness = InitialStiffness(r);
+  r.bonds_broken = sim.broken_bond_count();
+  r.steps = sim.step_count();
+  // Inertial number at the peak: I = gamma_dot d sqrt(rho / P), P = F / footprint.
+  const double h = block.height();
+  const double footprint = block.stats.envelope.x() * block.stats.envelope.y();
+  const double p_peak = std::max(r.peak_force, 1e-12) / std::max(footprint, 1e-12);
+  r.max_inertial_number = (v / h) * block.options.diameter * std::sqrt(urea.density / p_peak);
+  if (accel && r.max_inertial_number > 1e-3)
+    r.warnings.push_back("inertial number " + std::to_string(r.max_inertial_number) +
+                         " > 1e-3: the test may not be quasi-static at this speed");
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+CurveDifference CompareCurves(const CompressionResult& a, const CompressionResult& b) {
+  CurveDifference d;
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < a.displacement_m.size(); ++k) {
+    if (a.displacement_m[k] > a.displacement_at_peak) break;
+    const double fb = Interpolate(b.displacement_m, b.force_N, a.displacement_m[k]);
+    sum += (a.force_N[k] - fb) * (a.force_N[k] - fb);
+    ++n;
+  }
+  d.rms_before_peak = n > 0 && a.peak_force > 0 ? std::sqrt(sum / n) / a.peak_force : 0.0;
+  d.peak = a.peak_force > 0 ? std::abs(b.peak_force - a.peak_force) / a.peak_force : 0.0;
+  return d;
+}
+
+}  // namespace bpm

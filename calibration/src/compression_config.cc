@@ -1,0 +1,44 @@
+#include "calibration/compression_config.h"
+
+#include "bond_model/error.h"
+#include "bond_model/toml_reader.h"
+
+namespace bpm {
+
+CompressionOptions ReadCompressionConfig(const std::string& path) {
+  const toml::table root = ParseTomlFile(path);
+  RequireKnownTopLevel(root, path, {"compression", "bonds", "calibration", "block"});
+  CompressionOptions o;
+  const toml::table* t = root["compression"].as_table();
+  if (!t) return o;
+  TomlTableReader r(*t, path, "[compression]");
+  const std::string method = r.String("method", "accelerated");
+  if (method == "explicit") o.method = CompressionMethod::kExplicit;
+  else if (method == "accelerated") o.method = CompressionMethod::kAccelerated;
+  else r.Fail("method", "expected \"explicit\" or \"accelerated\", got \"" + method + "\"");
+  o.platen_speed = r.Number("speed_mm_per_min", 5.0) * 1e-3 / 60.0;
+  r.RequirePositive("speed_mm_per_min", o.platen_speed);
+  o.speed_factor = r.Number("speed_factor", method == "accelerated" ? kDefaultSpeedFactor : 1.0);
+  if (o.speed_factor < 1.0) r.Fail("speed_factor", "must be >= 1");
+  o.density_scale = r.Number("density_scale", 1.0);
+  if (o.density_scale < 1.0) r.Fail("density_scale", "must be >= 1");
+  o.platen_material = r.String("platen", "steel");
+  if (o.platen_material != "steel" && o.platen_material != "pla")
+    r.Fail("platen", "expected \"steel\" or \"pla\"");
+  o.trigger_force = r.Number("trigger_force_g", 5.0) * 9.80665e-3;
+  r.RequireNonNegative("trigger_force_g", o.trigger_force);
+  o.max_displacement = r.Number("max_displacement_mm", 2.0) * 1e-3;
+  r.RequirePositive("max_displacement_mm", o.max_displacement);
+  o.drop_fraction = r.Number("drop_fraction", 0.0);
+  r.RequireRange("drop_fraction", o.drop_fraction, 0.0, 1.0, false, true);
+  o.sample_displacement = r.Number("sample_displacement_mm", 0.005) * 1e-3;
+  r.RequirePositive("sample_displacement_mm", o.sample_displacement);
+  o.dt = r.Number("dt", 2e-6);
+  r.RequirePositive("dt", o.dt);
+  o.threads = static_cast<int>(r.Integer("threads", 0));
+  o.gravity = r.Bool("gravity", true);
+  r.Finish();
+  return o;
+}
+
+}  // namespace bpm

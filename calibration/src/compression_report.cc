@@ -1,0 +1,114 @@
+#include "calibration/compression_report.h"
+
+#include <H5Cpp.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "bond_model/atomic_file.h"
+#include "bond_model/error.h"
+#include "bond_model/svg_plot.h"
+#include "bond_model/version.h"
+#include "calibration/bond_file.h"
+
+namespace bpm {
+namespace {
+
+std::string CurveCsv(const CompressionResult& r) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "time_s,displacement_mm,force_N\n";
+  for (std::size_t k = 0; k < r.time_s.size(); ++k)
+    s << r.time_s[k] << "," << r.displacement_m[k] * 1e3 << "," << r.force_N[k] << "\n";
+  return s.str();
+}
+
+void WriteVector(H5::H5File& f, const std::string& name, const std::vector<double>& v) {
+  const hsize_t n = v.size();
+  H5::DataSpace space(1, &n);
+  f.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space).write(v.data(), H5::PredType::NATIVE_DOUBLE);
+}
+
+void WriteRunH5(const std::filesystem::path& path, const Block& block, const CompressionResult& r) {
+  WriteAtomically(path, [&](const std::filesystem::path& tmp) {
+    try {
+      H5::H5File f(tmp.string(), H5F_ACC_TRUNC);
+      f.createGroup("/curve");
+      WriteVector(f, "/curve/time_s", r.time_s);
+      WriteVector(f, "/curve/displacement_m", r.displacement_m);
+      WriteVector(f, "/curve/force_N", r.force_N);
+      f.createGroup("/block");
+      std::vector<double> x;
+      for (const Vec3& p : block.positions) x.insert(x.end(), {p.x(), p.y(), p.z()});
+      hsize_t dims[2] = {static_cast<hsize_t>(block.size()), 3};
+      f.createDataSet("/block/positions", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims))
+          .write(x.data(), H5::PredType::NATIVE_DOUBLE);
+      WriteVector(f, "/block/radii", block.radii);
+    } catch (const H5::Exception& e) {
+      ThrowIo("cannot write " + path.string() + ": " + e.getDetailMsg());
+    }
+  });
+}
+
+}  // namespace
+
+void WriteCompressionOutputs(const std::string& dir, const Block& block, const BondParameters& bonds,
+                             const CompressionOptions& o, const CompressionResult& r,
+                             const std::optional<CompressionResult>& half) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path d(dir);
+  WriteTextAtomically(d / "force_time.csv", CurveCsv(r));
+  nlohmann::json j;
+  j["bpmcal_version"] = std::string(kVersion) + " " + kGitHash;
+  j["method"] = r.method;
+  j["peak_force_N"] = r.peak_force;
+  j["time_at_peak_s"] = r.time_at_peak;
+  j["displacement_at_peak_mm"] = r.displacement_at_peak * 1e3;
+  j["initial_stiffness_N_per_m"] = r.initial_stiffness;
+  j["bonds_formed"] = r.bonds_formed;
+  j["bonds_broken"] = r.bonds_broken;
+  j["wall_time_s"] = r.wall_time;
+  j["steps"] = r.steps;
+  j["platen_speed_mm_per_min"] = o.platen_speed * 60e3;
+  j["simulated_platen_speed_m_per_s"] = o.SimulatedSpeed();
+  j["speed_factor"] = o.method == CompressionMethod::kAccelerated ? o.speed_factor : 1.0;
+  j["density_scale"] = o.method == CompressionMethod::kAccelerated ? o.density_scale : 1.0;
+  j["inertial_number_at_peak"] = r.max_inertial_number;
+  j["trigger_force_N"] = o.trigger_force;
+  j["block"] = {{"granules", block.size()}, {"seed", block.options.seed},
+                {"height_mm", block.height() * 1e3}, {"stats", block.stats.Report()}};
+  j["bonds"] = BondTable(bonds);
+  j["warnings"] = r.warnings;
+  if (half) {
+    const CurveDifference diff = CompareCurves(r, *half);
+    j["rate_check"] = {{"half_speed_factor", o.speed_factor / 2},
+                       {"rms_difference_before_peak_of_peak", diff.rms_before_peak},
+                       {"peak_difference", diff.peak}};
+  }
+  WriteTextAtomically(d / "summary.json", j.dump(2) + "\n");
+  WriteRunH5(d / "run.h5", block, r);
+  plot::Figure fig("Uniaxial compression (" + r.method + ")", "Time (s)", "Force (N)");
+  fig.AddLine("simulated", r.time_s, r.force_N);
+  if (half) fig.AddSeries({"half speed", half->time_s, half->force_N, plot::Style::kLine, "", true});
+  fig.Save(d / "force_time.svg");
+}
+
+std::string CompressionBrief(const CompressionResult& r, const std::optional<CompressionResult>& half) {
+  std::ostringstream s;
+  s.precision(4);
+  s << "compress: method " << r.method << ", peak " << r.peak_force << " N at t = " << r.time_at_peak
+    << " s (d = " << r.displacement_at_peak * 1e3 << " mm), initial stiffness "
+    << r.initial_stiffness << " N/m, bonds broken " << r.bonds_broken << " / " << r.bonds_formed
+    << ", " << r.steps << " steps in " << r.wall_time << " s\n";
+  s << "compress: inertial number at peak " << r.max_inertial_number << "\n";
+  for (const auto& w : r.warnings) s << "compress: warning: " << w << "\n";
+  if (half) {
+    const CurveDifference d = CompareCurves(r, *half);
+    s << "compress: rate check vs half speed: RMS difference before peak " << 100 * d.rms_before_peak
+      << " % of peak, peak difference " << 100 * d.peak << " %\n";
+  }
+  return s.str();
+}
+
+}  // namespace bpm
