@@ -11,6 +11,7 @@
 #include "calibration/compression.h"
 #include "calibration/compression_config.h"
 #include "calibration/compression_report.h"
+#include "calibration/synthetic_curve.h"
 #include "command.h"
 #include "progress.h"
 
@@ -22,6 +23,9 @@ struct CompressArgs {
   int threads = 0;
   std::uint64_t seed = 1;
   bool rate_check = false;
+  std::string taxt_export;
+  double noise_g = 0.0;
+  std::uint64_t noise_seed = 1;
 };
 
 void AddCompressCommand(CLI::App& app) {
@@ -40,6 +44,10 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--max-displacement", a->max_displacement_mm, "End after this platen travel (mm)");
   sub->add_flag("--rate-check", a->rate_check, "Accelerated: also run at half the speed and report "
                                                "the difference (quasi-static check)");
+  sub->add_option("--taxt-export", a->taxt_export, "Also write the curve as a TA.XT (Exponent) "
+                                                   "text export, labelled SYNTHETIC");
+  sub->add_option("--noise-g", a->noise_g, "Export: Gaussian force noise (grams, sd)");
+  sub->add_option("--noise-seed", a->noise_seed, "Export: noise seed");
   sub->add_option("--threads", a->threads, "OpenMP threads (0: default)");
   sub->add_option("--out", a->out, "Output folder")->required();
   sub->callback([a] {
@@ -87,6 +95,9 @@ void AddCompressCommand(CLI::App& app) {
       });
     }
     bpm::WriteCompressionOutputs(a->out, block, bonds, o, r, half);
+    if (!a->taxt_export.empty())
+      bpm::WriteSyntheticTaxt(a->taxt_export, r, a->noise_g, a->noise_seed,
+                              "bpmcal " + bpmcal::CommandLine());
     std::cout << bpm::CompressionBrief(r, half) << "compress: results in " << a->out << "\n";
   });
 }

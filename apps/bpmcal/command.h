@@ -19,6 +19,10 @@ struct CommandEntry {
 
 std::vector<CommandEntry>& CommandRegistry();
 
+// The arguments this process was started with, joined by spaces (for manifests and headers).
+const std::string& CommandLine();
+void SetCommandLine(int argc, char** argv);
+
 struct CommandRegistrar {
   CommandRegistrar(int order, std::function<void(CLI::App&)> add) {
     CommandRegistry().push_back({order, std::move(add)});

@@ -12,9 +12,22 @@ std::vector<CommandEntry>& CommandRegistry() {
   static std::vector<CommandEntry> registry;
   return registry;
 }
+namespace {
+std::string& CommandLineStorage() {
+  static std::string line;
+  return line;
+}
+}  // namespace
+const std::string& CommandLine() { return CommandLineStorage(); }
+void SetCommandLine(int argc, char** argv) {
+  std::string& s = CommandLineStorage();
+  s.clear();
+  for (int i = 1; i < argc; ++i) s += (i > 1 ? " " : "") + std::string(argv[i]);
+}
 }  // namespace bpmcal
 
 int main(int argc, char** argv) {
+  bpmcal::SetCommandLine(argc, argv);
   CLI::App app{
       "bpmcal: bonded-particle model calibration for agglomerated fertilizer and spiral "
       "grooved-wheel discharge simulation.\n"

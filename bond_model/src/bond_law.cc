@@ -42,8 +42,11 @@ BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b
   const Vec3 xc = in.x_i + n * (in.r_i + 0.5 * (len - in.r_i - in.r_j));
   out.contact_point = xc;
   const Vec3 v_rel = (in.v_j + in.w_j.cross(xc - in.x_j)) - (in.v_i + in.w_i.cross(xc - in.x_i));
-  const double vn = v_rel.dot(n);
-  const Vec3 vt = v_rel - vn * n;
+  // Normal: the change of the centre distance itself. Projecting the relative velocity on the
+  // end-of-step axis would count every turn of the pair as a stretch of dt |v_t|^2 / (2L).
+  if (b->length <= 0.0) b->length = len;  // a bond set up by hand: stress-free now
+  const double stretch = len - b->length;
+  const Vec3 vt = v_rel - v_rel.dot(n) * n;
   const Vec3 w_rel = in.w_j - in.w_i;
   const double wn = w_rel.dot(n);
   const Vec3 wt = w_rel - wn * n;
@@ -57,10 +60,11 @@ BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b
   b->bending_moment -= b->bending_moment.dot(n) * n;
   b->axis = n;
 
-  // Increments (EDEM Bonding V2): dF_n = -v_n S_n A dt, dF_t = -v_t S_t A dt,
+  // Increments (EDEM Bonding V2): dF_n = -v_n S_n A dt (as -S_n A dL), dF_t = -v_t S_t A dt,
   // dM_n = -w_n S_t J dt, dM_t = -w_t S_n (J/2) dt.
   const double sn = p.normal_stiffness_per_area, st = p.shear_stiffness_per_area;
-  b->normal_force -= vn * sn * sec.area * in.dt;
+  b->normal_force -= stretch * sn * sec.area;
+  b->length = len;
   b->shear_force -= vt * (st * sec.area * in.dt);
   b->twist_moment -= wn * st * sec.polar_moment * in.dt;
   b->bending_moment -= wt * (sn * sec.moment_of_inertia * in.dt);

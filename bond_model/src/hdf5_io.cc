@@ -10,13 +10,21 @@ namespace {
 template <class T>
 const H5::PredType& NativeType();
 template <>
-const H5::PredType& NativeType<double>() { return H5::PredType::NATIVE_DOUBLE; }
+const H5::PredType& NativeType<double>() {
+  return H5::PredType::NATIVE_DOUBLE;
+}
 template <>
-const H5::PredType& NativeType<int>() { return H5::PredType::NATIVE_INT; }
+const H5::PredType& NativeType<int>() {
+  return H5::PredType::NATIVE_INT;
+}
 template <>
-const H5::PredType& NativeType<long long>() { return H5::PredType::NATIVE_LLONG; }
+const H5::PredType& NativeType<long long>() {
+  return H5::PredType::NATIVE_LLONG;
+}
 template <>
-const H5::PredType& NativeType<std::uint8_t>() { return H5::PredType::NATIVE_UINT8; }
+const H5::PredType& NativeType<std::uint8_t>() {
+  return H5::PredType::NATIVE_UINT8;
+}
 
 hsize_t Elements(const std::vector<hsize_t>& dims) {
   return std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<hsize_t>());
@@ -68,8 +76,8 @@ void WriteInts(const H5::Group& g, const std::string& name, const std::vector<in
                const std::vector<hsize_t>& dims) {
   Write(g, name, data, dims);
 }
-void WriteBytes(const H5::Group& g, const std::string& name,
-                const std::vector<std::uint8_t>& data, const std::vector<hsize_t>& dims) {
+void WriteBytes(const H5::Group& g, const std::string& name, const std::vector<std::uint8_t>& data,
+                const std::vector<hsize_t>& dims) {
   Write(g, name, data, dims);
 }
 
@@ -125,16 +133,14 @@ std::vector<double> ReadDoubles(const H5::Group& g, const std::string& name,
                                 std::vector<hsize_t>* dims) {
   return Read<double>(g, name, dims);
 }
-std::vector<int> ReadInts(const H5::Group& g, const std::string& name,
-                          std::vector<hsize_t>* dims) {
+std::vector<int> ReadInts(const H5::Group& g, const std::string& name, std::vector<hsize_t>* dims) {
   return Read<int>(g, name, dims);
 }
 
 std::vector<Vec3> ReadVec3s(const H5::Group& g, const std::string& name) {
   std::vector<hsize_t> dims;
   const std::vector<double> flat = Read<double>(g, name, &dims);
-  if (dims.size() != 2 || dims[1] != 3)
-    ThrowInput("hdf5 dataset '" + name + "' is not N x 3");
+  if (dims.size() != 2 || dims[1] != 3) ThrowInput("hdf5 dataset '" + name + "' is not N x 3");
   std::vector<Vec3> out(dims[0]);
   for (std::size_t k = 0; k < out.size(); ++k)
     out[k] = Vec3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);

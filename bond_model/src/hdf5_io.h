@@ -22,8 +22,8 @@ void WriteDoubles(const H5::Group& g, const std::string& name, const std::vector
                   const std::vector<hsize_t>& dims);
 void WriteInts(const H5::Group& g, const std::string& name, const std::vector<int>& data,
                const std::vector<hsize_t>& dims);
-void WriteBytes(const H5::Group& g, const std::string& name,
-                const std::vector<std::uint8_t>& data, const std::vector<hsize_t>& dims);
+void WriteBytes(const H5::Group& g, const std::string& name, const std::vector<std::uint8_t>& data,
+                const std::vector<hsize_t>& dims);
 // N x 3 doubles.
 void WriteVec3s(const H5::Group& g, const std::string& name, const std::vector<Vec3>& data);
 // 1-D convenience.

@@ -35,15 +35,9 @@ nlohmann::json ManifestToJson(const Manifest& m) {
   nlohmann::json inputs = nlohmann::json::array();
   for (const ManifestInput& in : m.inputs)
     inputs.push_back({{"path", in.path}, {"size_bytes", in.size}, {"sha256", in.sha256}});
-  return {{"bpmcal_version", kVersion},
-          {"git_hash", kGitHash},
-          {"created_utc", UtcNow()},
-          {"command_line", m.command_line},
-          {"inputs", inputs},
-          {"seed", m.seed},
-          {"threads", m.threads},
-          {"dt_s", m.dt},
-          {"units", kUnitsNote},
+  return {{"bpmcal_version", kVersion},     {"git_hash", kGitHash}, {"created_utc", UtcNow()},
+          {"command_line", m.command_line}, {"inputs", inputs},     {"seed", m.seed},
+          {"threads", m.threads},           {"dt_s", m.dt},         {"units", kUnitsNote},
           {"parameters", m.parameters}};
 }
 

@@ -213,6 +213,7 @@ int OrientOutward(TriMesh* mesh) {
     adjacency[tri[0]].push_back(tri[1]);
     adjacency[tri[1]].push_back(tri[0]);
   }
+  const Vec3 origin = mesh->vertices.empty() ? Vec3::Zero() : BoundingBox(*mesh).Center();
   std::vector<char> flipped(n, 0), seen(n, 0);
   std::vector<int> component;
   for (int seed = 0; seed < n; ++seed) {
@@ -242,11 +243,14 @@ int OrientOutward(TriMesh* mesh) {
         queue.push(j);
       }
     }
-    // Outward: the component's own enclosed volume must be positive.
-    TriMesh part;
-    part.vertices = mesh->vertices;
-    for (int i : component) part.triangles.push_back(mesh->triangles[i]);
-    if (EnclosedVolume(part) < 0.0) {
+    // Outward: the component's own enclosed volume (as in EnclosedVolume) must be positive.
+    double six_v = 0.0;
+    for (int i : component) {
+      const auto& t = mesh->triangles[i];
+      six_v += (mesh->vertices[t[0]] - origin)
+                   .dot((mesh->vertices[t[1]] - origin).cross(mesh->vertices[t[2]] - origin));
+    }
+    if (six_v < 0.0) {
       for (int i : component) {
         std::swap(mesh->triangles[i][1], mesh->triangles[i][2]);
         flipped[i] ^= 1;

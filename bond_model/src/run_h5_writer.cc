@@ -72,6 +72,7 @@ XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
   h5::WriteDoubles(g, "radius", a.radius);
   h5::WriteInts(g, "material", a.material);
   h5::WriteVec3s(g, "force", a.f);
+  WriteVertexIndex(g, name, a.id.size());
   XdmfFrame frame{sim.time(), name, static_cast<long long>(a.id.size()), {}};
   if (wall_meshes_) {
     H5::Group walls = g.createGroup("walls");
@@ -81,6 +82,21 @@ XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
   }
   file_.flush(H5F_SCOPE_GLOBAL);
   return frame;
+}
+
+// Polyvertex connectivity 0..N-1 for the XDMF readers: written when N changes, hard-linked from
+// the previous frame otherwise.
+void RunH5Writer::WriteVertexIndex(const H5::Group& frame, const std::string& frame_name,
+                                   std::size_t n) {
+  if (!vertex_index_.empty() && vertex_index_size_ == n) {
+    h5::HardLink(file_, vertex_index_, frame_name + "/vertex_index");
+    return;
+  }
+  std::vector<int> index(n);
+  for (std::size_t k = 0; k < n; ++k) index[k] = static_cast<int>(k);
+  h5::WriteInts(frame, "vertex_index", index);
+  vertex_index_ = frame_name + "/vertex_index";
+  vertex_index_size_ = n;
 }
 
 // The wall's triangles are written once, under /walls/<key>/triangles, and hard-linked into
@@ -110,8 +126,7 @@ XdmfMesh RunH5Writer::WriteWallMesh(const H5::Group& frame_walls, const std::str
     h5::WriteVec3s(g, "vertices", world);
     if (IsStatic(wall)) static_wall_vertices_[k] = group + "/vertices";
   }
-  return {wall.name.empty() ? key : wall.name, group,
-          static_cast<long long>(mesh.vertices.size()),
+  return {wall.name.empty() ? key : wall.name, group, static_cast<long long>(mesh.vertices.size()),
           static_cast<long long>(mesh.triangles.size())};
 }
 

@@ -4,11 +4,11 @@
 // renaming it is RunWriter's job.
 #pragma once
 
+#include <H5Cpp.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <H5Cpp.h>
 
 #include "bond_model/simulation.h"
 #include "bond_model/xdmf.h"
@@ -31,6 +31,7 @@ class RunH5Writer {
  private:
   XdmfMesh WriteWallMesh(const H5::Group& frame, const std::string& frame_name, int k,
                          const Simulation& sim);
+  void WriteVertexIndex(const H5::Group& frame, const std::string& frame_name, std::size_t n);
   void WriteBonds(const Simulation& sim);
   void WriteBreakage(const Simulation& sim);
   void WriteWalls(const Simulation& sim);
@@ -40,6 +41,8 @@ class RunH5Writer {
   std::vector<std::string> wall_keys_;
   bool wall_meshes_;
   std::vector<std::string> static_wall_vertices_;  // per wall: first frame's vertices, if static
+  std::string vertex_index_;  // the last vertex_index dataset written (shared while N is equal)
+  std::size_t vertex_index_size_ = 0;
   // Series, one entry per output step.
   std::vector<double> time_, kinetic_energy_, bond_energy_;
   std::vector<int> contacts_, broken_bonds_;

@@ -42,7 +42,8 @@ std::vector<std::string> WallKeys(const std::vector<Wall>& walls) {
     for (char& c : key)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
     if (key == "." || key == "..") key = "wall" + std::to_string(k);
-    if (std::find(keys.begin(), keys.end(), key) != keys.end()) key.append("_").append(std::to_string(k));
+    if (std::find(keys.begin(), keys.end(), key) != keys.end())
+      key.append("_").append(std::to_string(k));
     keys.push_back(key);
   }
   return keys;
@@ -50,14 +51,22 @@ std::vector<std::string> WallKeys(const std::vector<Wall>& walls) {
 
 const char* ModeName(BondFailure mode) {
   switch (mode) {
-    case BondFailure::kTensionBending: return "tension_bending";
-    case BondFailure::kShearTwist: return "shear_twist";
-    default: return "none";
+    case BondFailure::kTensionBending:
+      return "tension_bending";
+    case BondFailure::kShearTwist:
+      return "shear_twist";
+    default:
+      return "none";
   }
 }
 
 void AppendVec(std::string* line, const Vec3& v) {
   for (int c = 0; c < 3; ++c) line->append(",").append(FormatDouble(v[c]));
+}
+
+// Pretty JSON; invalid UTF-8 (a command-line argument, a file name) is replaced, not fatal.
+std::string DumpJson(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
@@ -76,8 +85,8 @@ nlohmann::json TimeStepJson(const Simulation& sim) {
 nlohmann::json ManifestForRun(const Manifest& manifest, const Simulation& sim) {
   Manifest m = manifest;
   if (m.dt == 0.0) m.dt = sim.options().dt;
-  if (m.threads == 0) m.threads = sim.options().threads > 0 ? sim.options().threads
-                                                            : omp_get_max_threads();
+  if (m.threads == 0)
+    m.threads = sim.options().threads > 0 ? sim.options().threads : omp_get_max_threads();
   return ManifestToJson(m);
 }
 
@@ -113,8 +122,9 @@ void RunWriter::RemoveStaleOutputs() const {
     std::error_code ec;
     std::filesystem::remove(options_.out_dir / name, ec);
     if (!ec) std::filesystem::remove(PartialPath(options_.out_dir / name), ec);
-    if (ec) ThrowIo("cannot remove the earlier output " + name + " in " +
-                    options_.out_dir.string() + ": " + ec.message());
+    if (ec)
+      ThrowIo("cannot remove the earlier output " + name + " in " + options_.out_dir.string() +
+              ": " + ec.message());
   }
 }
 
@@ -124,9 +134,18 @@ void RunWriter::Begin(const Simulation& sim, const Manifest& manifest) {
   if (!options_.IsValid(&why)) ThrowInput("run output: " + why);
   std::error_code ec;
   std::filesystem::create_directories(options_.out_dir, ec);
-  if (ec) ThrowIo("cannot create the run folder " + options_.out_dir.string() + ": " + ec.message());
+  if (ec)
+    ThrowIo("cannot create the run folder " + options_.out_dir.string() + ": " + ec.message());
   RemoveStaleOutputs();
-  WriteTextAtomically(Path(kManifest), ManifestForRun(manifest, sim).dump(2) + "\n");
+  WriteTextAtomically(Path(kManifest), DumpJson(ManifestForRun(manifest, sim)));
+  OpenOutputs(sim);
+  start_ = std::chrono::steady_clock::now();
+  begun_ = true;
+  WriteNewBreakage(sim);
+  WriteFrame(sim);
+}
+
+void RunWriter::OpenOutputs(const Simulation& sim) {
   for (std::size_t k = 0; k < sim.walls().size(); ++k)
     wall_names_.push_back(sim.walls()[k].name.empty() ? "wall" + std::to_string(k)
                                                       : sim.walls()[k].name);
@@ -135,17 +154,12 @@ void RunWriter::Begin(const Simulation& sim, const Manifest& manifest) {
     csv_->particles.Open(Path(kParticlesCsv), "time_s,id,x,y,z,vx,vy,vz,wx,wy,wz");
   csv_->walls.Open(Path(kWallsCsv), "time_s,wall,fx,fy,fz,tx,ty,tz");
   csv_->broken.Open(Path(kBrokenCsv), "time_s,bond,i,j,x,y,z,mode,sigma_pa,tau_pa");
-  if (options_.hdf5) {
-    h5::QuietErrors();
-    H5Call(PartialPath(Path(kRunH5)), [&] {
-      h5_ = std::make_unique<RunH5Writer>(PartialPath(Path(kRunH5)), sim, WallKeys(sim.walls()),
-                                          options_.wall_meshes);
-    });
-  }
-  start_ = std::chrono::steady_clock::now();
-  begun_ = true;
-  WriteNewBreakage(sim);
-  WriteFrame(sim);
+  if (!options_.hdf5) return;
+  h5::QuietErrors();
+  H5Call(PartialPath(Path(kRunH5)), [&] {
+    h5_ = std::make_unique<RunH5Writer>(PartialPath(Path(kRunH5)), sim, WallKeys(sim.walls()),
+                                        options_.wall_meshes);
+  });
 }
 
 bool RunWriter::MaybeWrite(const Simulation& sim) {
@@ -246,7 +260,7 @@ void RunWriter::Finish(const Simulation& sim, const nlohmann::json& summary_extr
   if (options_.xdmf) WriteTextAtomically(Path(kRunXdmf), XdmfDocument(kRunH5, frames_));
   nlohmann::json summary = Summary(sim);
   if (summary_extra.is_object()) summary.update(summary_extra, /*merge_objects=*/true);
-  WriteTextAtomically(Path(kSummary), summary.dump(2) + "\n");
+  WriteTextAtomically(Path(kSummary), DumpJson(summary));
   finished_ = true;
 }
 

@@ -23,7 +23,8 @@ H5::H5File OpenFinished(const std::filesystem::path& path) {
     ThrowInput(name + ": cannot open as HDF5 (truncated?): " + e.getDetailMsg());
   }
   if (!file.attrExists("complete") || h5::ReadIntAttribute(file, "complete") != 1)
-    ThrowInput(name + ": an unfinished run file (no 'complete' attribute): its run never "
+    ThrowInput(name +
+               ": an unfinished run file (no 'complete' attribute): its run never "
                "reached Finish");
   return file;
 }
@@ -42,7 +43,12 @@ auto H5Read(const std::filesystem::path& path, const F& read) {
 std::vector<std::string> FrameNames(const H5::H5File& file) {
   H5::Group frames = file.openGroup("/frames");
   std::vector<std::string> names;
-  for (hsize_t k = 0; k < frames.getNumObjs(); ++k) names.push_back(frames.getObjnameByIdx(k));
+  for (hsize_t k = 0; k < frames.getNumObjs(); ++k) {
+    names.push_back(frames.getObjnameByIdx(k));
+    if (names.back().empty() || names.back().find_first_not_of("0123456789") != std::string::npos)
+      ThrowInput(file.getFileName() + ": unexpected group /frames/" + names.back() +
+                 " (frames are named by 6 digits)");
+  }
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -93,7 +99,7 @@ std::vector<std::size_t> RunDatasetShape(const std::filesystem::path& run_h5,
   return H5Read(run_h5, [&] {
     std::vector<std::size_t> shape;
     // Each link along the path must exist before the next is asked for.
-    for (std::size_t p = dataset.find('/', 1); ; p = dataset.find('/', p + 1)) {
+    for (std::size_t p = dataset.find('/', 1);; p = dataset.find('/', p + 1)) {
       if (!file.nameExists(dataset.substr(0, p))) return shape;
       if (p == std::string::npos) break;
     }

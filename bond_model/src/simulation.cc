@@ -96,6 +96,7 @@ int Simulation::AddBond(int i, int j) {
   const Vec3 d = p_.x[j] - p_.x[i];
   if (!(d.norm() > 0.0)) ThrowInput("bond between coincident particles");
   b.axis = d.normalized();
+  b.length = d.norm();
   bonds_.push_back(b);
   bonds_formed_ = true;
   prepared_ = false;

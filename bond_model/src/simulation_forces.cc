@@ -212,6 +212,9 @@ void Simulation::ComputeWallForces(double dt) {
         if (fa != fb) return fa;
         return a.dist < b.dist;
       });
+      auto xb_of = [&](int w) {
+        return Vec3(rot[w].transpose() * (xi - centre[w]) + walls_[w].motion.rotation_point);
+      };
       int accepted[kWallSlots * 4];
       int nacc = 0;
       for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
@@ -223,7 +226,10 @@ void Simulation::ComputeWallForces(double dt) {
             if (o.wall != hit.wall || o.tri < 0) continue;
             if ((o.point_body - hit.point_body).squaredNorm() < 1e-24) dup = true;
             else if (hit.feature != TriangleFeature::kFace && o.feature == TriangleFeature::kFace &&
-                     SharesFeature(*walls_[hit.wall].mesh, hit, o.tri))
+                     (SharesFeature(*walls_[hit.wall].mesh, hit, o.tri) ||
+                      // an edge/vertex in or behind the plane of an accepted face (flat fans)
+                      (hit.point_body - o.point_body).dot(xb_of(hit.wall) - o.point_body) <=
+                          1e-9 * o.dist * o.dist))
               dup = true;
           }
         }

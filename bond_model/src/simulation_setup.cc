@@ -89,7 +89,9 @@ TimeStepReport Simulation::TimeStepLimits(double reference_speed) const {
     for (int i = 0; i < p_.size(); ++i)
       r.bond = std::min(r.bond, bond_limit(p_.mass[i], p_.radius[i],
                                            bp.DiskRadius(p_.radius[i], p_.radius[i])));
-  r.recommended = std::min({0.2 * r.rayleigh, r.hertz / 10.0, r.bond});
+  // Verlet is stable up to dt = 2 sqrt(m/k); the recommendation keeps a factor 2 below that
+  // (bond / 0.2), the report also gives the accurate 0.2 sqrt(m/k) of physics.md §4.
+  r.recommended = std::min({0.2 * r.rayleigh, r.hertz / 10.0, r.bond / 0.2});
   return r;
 }
 

@@ -76,16 +76,17 @@ float ReadF32(const char* p) {
 
 Soup ParseBinary(const std::string& bytes, const std::string& name, StlReadSummary* summary) {
   if (bytes.size() < kBinaryPreamble) {
-    ThrowInputAt(name, 0, "", "binary STL truncated: " + std::to_string(bytes.size()) +
-                                  " bytes, the header and triangle count alone need 84");
+    ThrowInputAt(name, 0, "",
+                 "binary STL truncated: " + std::to_string(bytes.size()) +
+                     " bytes, the header and triangle count alone need 84");
   }
   const std::uint64_t n = ReadU32(bytes.data() + kHeaderBytes);
   const std::uint64_t expected = kBinaryPreamble + kFacetBytes * n;
   if (bytes.size() != expected) {
     const std::uint64_t whole = (bytes.size() - kBinaryPreamble) / kFacetBytes;
     ThrowInputAt(name, 0, "",
-                 std::string(bytes.size() < expected ? "binary STL truncated" :
-                                                       "binary STL has trailing bytes") +
+                 std::string(bytes.size() < expected ? "binary STL truncated"
+                                                     : "binary STL has trailing bytes") +
                      ": the header announces " + std::to_string(n) + " triangles (" +
                      std::to_string(expected) + " bytes), the file has " +
                      std::to_string(bytes.size()) + " bytes (" + std::to_string(whole) +
@@ -175,7 +176,8 @@ class AsciiParser {
       if (++vertices <= 3) soup->corners.push_back(v);
     }
     if (vertices != 3) {
-      Fail(facet_line, "facet has " + std::to_string(vertices) + " vertices, an STL facet "
+      Fail(facet_line, "facet has " + std::to_string(vertices) +
+                           " vertices, an STL facet "
                            "needs exactly 3");
     }
     ExpectKeyword("endloop");
@@ -265,8 +267,8 @@ class AsciiParser {
 void CheckFinite(const Soup& soup, const std::string& name) {
   for (std::size_t i = 0; i < soup.corners.size(); ++i) {
     if (!soup.corners[i].allFinite()) {
-      ThrowAtFacet(name, soup, i / 3, "coordinate is NaN or infinite (corner " +
-                                          std::to_string(i % 3 + 1) + ")");
+      ThrowAtFacet(name, soup, i / 3,
+                   "coordinate is NaN or infinite (corner " + std::to_string(i % 3 + 1) + ")");
     }
   }
 }
@@ -332,9 +334,10 @@ StlFormat DetectStlFormat(const std::string& bytes, const std::string& name) {
   }
   if (StartsWithSolid(bytes) && !HasControlBytes(bytes)) return StlFormat::kAscii;
   if (bytes.size() < kBinaryPreamble) {
-    ThrowInputAt(name, 0, "", "not an STL file: " + std::to_string(bytes.size()) +
-                                  " bytes, too short for binary (84 bytes at least) and not "
-                                  "ASCII (does not start with 'solid')");
+    ThrowInputAt(name, 0, "",
+                 "not an STL file: " + std::to_string(bytes.size()) +
+                     " bytes, too short for binary (84 bytes at least) and not "
+                     "ASCII (does not start with 'solid')");
   }
   return StlFormat::kBinary;  // ParseBinary reports the size mismatch
 }
@@ -388,7 +391,8 @@ void AppendU32(std::string* out, std::uint32_t v) {
 }
 
 void AppendVec(std::string* out, const Vec3& v) {
-  for (int k = 0; k < 3; ++k) AppendU32(out, std::bit_cast<std::uint32_t>(static_cast<float>(v[k])));
+  for (int k = 0; k < 3; ++k)
+    AppendU32(out, std::bit_cast<std::uint32_t>(static_cast<float>(v[k])));
 }
 
 std::string BinaryHeader(const std::string& text) {

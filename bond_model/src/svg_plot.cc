@@ -19,7 +19,7 @@ constexpr double kMarginTopTitle = 34.0;
 constexpr double kMarginTopBare = 14.0;
 constexpr double kMarginBottom = 52.0;
 constexpr double kDocTitleHeight = 30.0;
-constexpr double kCharWidth = 6.6;  // rough width of one 12 px character
+constexpr double kCharWidth = 7.2;  // rough width of one 12 px character (generous)
 constexpr double kMarkerRadius = 2.6;
 
 [[noreturn]] void ThrowInternal(const std::string& message) {
@@ -67,7 +67,10 @@ class PanelRenderer {
     out << "<g class=\"panel\">\n";
     DrawTitleAndLabels(out);
     DrawYTicks(out);
-    if (bars_) DrawCategories(out); else DrawXTicks(out);
+    if (bars_)
+      DrawCategories(out);
+    else
+      DrawXTicks(out);
     out << "<clipPath id=\"bpmplot-clip-" << id_ << "\"><rect x=\"" << Num(left_) << "\" y=\""
         << Num(top_) << "\" width=\"" << Num(right_ - left_) << "\" height=\""
         << Num(bottom_ - top_) << "\"/></clipPath>\n";
@@ -184,8 +187,8 @@ class PanelRenderer {
   void DrawHLines(std::ostringstream& out) const {
     for (double y : f_.hlines()) {
       if (!Usable(y, YLog())) continue;
-      out << "<line class=\"hline\" x1=\"" << Num(left_) << "\" y1=\"" << Num(MapY(y))
-          << "\" x2=\"" << Num(right_) << "\" y2=\"" << Num(MapY(y))
+      out << "<line class=\"hline\" x1=\"" << Num(left_) << "\" y1=\"" << Num(MapY(y)) << "\" x2=\""
+          << Num(right_) << "\" y2=\"" << Num(MapY(y))
           << "\" stroke=\"#555\" stroke-dasharray=\"2,3\"/>\n";
     }
   }
@@ -269,9 +272,10 @@ class PanelRenderer {
     }
     if (entries.empty()) return;
     const double w = 34 + kCharWidth * static_cast<double>(longest), row = 16;
-    const double x = right_ - w - 8, y = top_ + 8;
+    const double h = row * static_cast<double>(entries.size()) + 6;
+    const auto [x, y] = LegendCorner(w, h);
     out << "<g class=\"legend\"><rect x=\"" << Num(x) << "\" y=\"" << Num(y) << "\" width=\""
-        << Num(w) << "\" height=\"" << Num(row * static_cast<double>(entries.size()) + 6)
+        << Num(w) << "\" height=\"" << Num(h)
         << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
     for (std::size_t e = 0; e < entries.size(); ++e) {
       const Series& s = f_.series()[entries[e].second];
@@ -282,6 +286,44 @@ class PanelRenderer {
           << EscapeXml(entries[e].first) << "</text>\n";
     }
     out << "</g>\n";
+  }
+
+  // Data points (and points along line segments) that fall inside the box [x, x+w] x [y, y+h].
+  int CoveredPoints(double x, double y, double w, double h) const {
+    int n = 0;
+    const auto inside = [&](double px, double py) {
+      return px >= x && px <= x + w && py >= y && py <= y + h;
+    };
+    for (const Series& s : f_.series()) {
+      for (std::size_t i = 0; i < s.y.size(); ++i) {
+        if (s.style == Style::kBars) {
+          if (Usable(s.y[i], YLog())) n += inside(MapX(static_cast<double>(i)), MapY(s.y[i]));
+          continue;
+        }
+        if (!PointUsable(s, i)) continue;
+        n += inside(MapX(s.x[i]), MapY(s.y[i]));
+        if (s.style == Style::kMarkers || i + 1 >= s.y.size() || !PointUsable(s, i + 1)) continue;
+        for (int k = 1; k < 8; ++k) {  // along the segment to the next point
+          const double a = k / 8.0;
+          n += inside(MapX(s.x[i]) * (1 - a) + MapX(s.x[i + 1]) * a,
+                      MapY(s.y[i]) * (1 - a) + MapY(s.y[i + 1]) * a);
+        }
+      }
+    }
+    return n;
+  }
+
+  // The corner (top right, top left, bottom right, bottom left) where the legend hides least.
+  std::pair<double, double> LegendCorner(double w, double h) const {
+    const double xs[] = {right_ - w - 8, left_ + 8}, ys[] = {top_ + 8, bottom_ - h - 8};
+    std::pair<double, double> best{xs[0], ys[0]};
+    int best_count = -1;
+    for (double y : ys)
+      for (double x : xs) {
+        const int c = CoveredPoints(x, y, w, h);
+        if (best_count < 0 || c < best_count) best = {x, y}, best_count = c;
+      }
+    return best;
   }
 
   static void DrawLegendSwatch(std::ostringstream& out, const Series& s, const std::string& color,
@@ -297,8 +339,8 @@ class PanelRenderer {
           << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n";
     }
     if (s.style != Style::kLine) {
-      out << "<circle cx=\"" << Num(x + 10) << "\" cy=\"" << Num(cy) << "\" r=\""
-          << kMarkerRadius << "\" fill=\"" << color << "\"/>\n";
+      out << "<circle cx=\"" << Num(x + 10) << "\" cy=\"" << Num(cy) << "\" r=\"" << kMarkerRadius
+          << "\" fill=\"" << color << "\"/>\n";
     }
   }
 
@@ -349,11 +391,26 @@ Figure::Figure(std::string title, std::string x_label, std::string y_label)
   y_.label = std::move(y_label);
 }
 
-Figure& Figure::SetTitle(std::string title) { title_ = std::move(title); return *this; }
-Figure& Figure::SetXLabel(std::string label) { x_.label = std::move(label); return *this; }
-Figure& Figure::SetYLabel(std::string label) { y_.label = std::move(label); return *this; }
-Figure& Figure::SetXLog(bool log) { x_.log = log; return *this; }
-Figure& Figure::SetYLog(bool log) { y_.log = log; return *this; }
+Figure& Figure::SetTitle(std::string title) {
+  title_ = std::move(title);
+  return *this;
+}
+Figure& Figure::SetXLabel(std::string label) {
+  x_.label = std::move(label);
+  return *this;
+}
+Figure& Figure::SetYLabel(std::string label) {
+  y_.label = std::move(label);
+  return *this;
+}
+Figure& Figure::SetXLog(bool log) {
+  x_.log = log;
+  return *this;
+}
+Figure& Figure::SetYLog(bool log) {
+  y_.log = log;
+  return *this;
+}
 
 Figure& Figure::SetXRange(double min, double max) {
   x_.min = min;
@@ -392,8 +449,7 @@ Figure& Figure::AddLine(const std::string& name, std::vector<double> x, std::vec
   return AddSeries({name, std::move(x), std::move(y), Style::kLine, "", false});
 }
 
-Figure& Figure::AddMarkers(const std::string& name, std::vector<double> x,
-                           std::vector<double> y) {
+Figure& Figure::AddMarkers(const std::string& name, std::vector<double> x, std::vector<double> y) {
   return AddSeries({name, std::move(x), std::move(y), Style::kMarkers, "", false});
 }
 
@@ -415,9 +471,7 @@ Figure& Figure::AddHLine(double y) {
 
 std::string Figure::ToSvg() const { return RenderDocument({*this}, ""); }
 
-void Figure::Save(const std::filesystem::path& path) const {
-  WriteTextAtomically(path, ToSvg());
-}
+void Figure::Save(const std::filesystem::path& path) const { WriteTextAtomically(path, ToSvg()); }
 
 // ---- MultiPanel -----------------------------------------------------------------------------
 
@@ -435,65 +489,7 @@ void MultiPanel::Save(const std::filesystem::path& path) const {
   WriteTextAtomically(path, ToSvg());
 }
 
-// ---- Ticks, ranges, text --------------------------------------------------------------------
-
-std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || hi < lo) return {};
-  if (hi == lo) return {lo};
-  max_ticks = std::max(2, max_ticks);
-  const double span = hi - lo;
-  double power = std::pow(10.0, std::floor(std::log10(span / max_ticks)));
-  constexpr double kEps = 1e-9;
-  for (int decade = 0; decade < 4; ++decade, power *= 10.0) {
-    for (double mantissa : {1.0, 2.0, 5.0}) {
-      const double step = mantissa * power;
-      const double first = std::ceil(lo / step - kEps), last = std::floor(hi / step + kEps);
-      if (last - first + 1 > max_ticks) continue;
-      std::vector<double> ticks;
-      for (double k = first; k <= last; k += 1.0) ticks.push_back(k * step);
-      return ticks;
-    }
-  }
-  return {lo, hi};  // not reached for finite input
-}
-
-std::vector<double> LogTicks(double lo, double hi, int max_ticks) {
-  if (!(lo > 0.0) || !std::isfinite(hi) || hi < lo) return {};
-  const int first = static_cast<int>(std::ceil(std::log10(lo) - 1e-9));
-  const int last = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
-  if (last - first + 1 < 2) return NiceTicks(lo, hi, max_ticks);
-  const int every = (last - first) / std::max(1, max_ticks) + 1;
-  std::vector<double> ticks;
-  for (int k = first; k <= last; k += every) ticks.push_back(std::pow(10.0, k));
-  return ticks;
-}
-
-Range AutoRange(const std::vector<double>& values, bool log, double padding_fraction) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (double v : values) {
-    if (!Usable(v, log)) continue;
-    lo = std::min(lo, ToScale(v, log));
-    hi = std::max(hi, ToScale(v, log));
-  }
-  if (lo > hi) return log ? Range{1.0, 10.0} : Range{0.0, 1.0};
-  if (lo == hi) {
-    const double widen = log ? 0.5 : (lo == 0.0 ? 1.0 : 0.1 * std::abs(lo));
-    lo -= widen;
-    hi += widen;
-  } else {
-    const double pad = padding_fraction * (hi - lo);
-    lo -= pad;
-    hi += pad;
-  }
-  return log ? Range{std::pow(10.0, lo), std::pow(10.0, hi)} : Range{lo, hi};
-}
-
-std::string FormatTick(double value, double step) {
-  if (std::abs(value) < 1e-9 * std::abs(step)) value = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", value);
-  return buf;
-}
+// ---- Text and colours -----------------------------------------------------------------------
 
 const std::string& PaletteColor(std::size_t i) {
   static const std::vector<std::string> kPalette = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
@@ -506,12 +502,23 @@ std::string EscapeXml(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

@@ -19,8 +19,8 @@ std::string DataItem(const std::string& h5_file, const std::string& dataset, lon
   std::ostringstream s;
   s << "<DataItem Dimensions=\"" << rows;
   if (cols > 0) s << " " << cols;
-  s << "\" NumberType=\"" << number_type << "\" Precision=\"" << precision
-    << "\" Format=\"HDF\">" << XmlEscape(h5_file + ":" + dataset) << "</DataItem>";
+  s << "\" NumberType=\"" << number_type << "\" Precision=\"" << precision << "\" Format=\"HDF\">"
+    << XmlEscape(h5_file + ":" + dataset) << "</DataItem>";
   return s.str();
 }
 
@@ -37,7 +37,9 @@ void ParticleGrid(std::ostringstream& s, const std::string& h5_file, const XdmfF
   s << "      <Grid Name=\"particles\" GridType=\"Uniform\">\n"
     << "        <Time Value=\"" << Number(f.time) << "\"/>\n"
     << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << f.particles
-    << "\" NodesPerElement=\"1\"/>\n"
+    << "\" NodesPerElement=\"1\">\n          "
+    << DataItem(h5_file, f.h5_group + "/vertex_index", f.particles, 0, "Int", 4)
+    << "\n        </Topology>\n"
     << "        <Geometry GeometryType=\"XYZ\">\n          "
     << DataItem(h5_file, f.h5_group + "/position", f.particles, 3, "Float", 8)
     << "\n        </Geometry>\n";
@@ -54,8 +56,7 @@ void MeshGrid(std::ostringstream& s, const std::string& h5_file, double time, co
   s << "      <Grid Name=\"" << XmlEscape(m.name) << "\" GridType=\"Uniform\">\n"
     << "        <Time Value=\"" << Number(time) << "\"/>\n"
     << "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << m.triangles
-    << "\">\n          "
-    << DataItem(h5_file, m.h5_group + "/triangles", m.triangles, 3, "Int", 4)
+    << "\">\n          " << DataItem(h5_file, m.h5_group + "/triangles", m.triangles, 3, "Int", 4)
     << "\n        </Topology>\n"
     << "        <Geometry GeometryType=\"XYZ\">\n          "
     << DataItem(h5_file, m.h5_group + "/vertices", m.vertices, 3, "Float", 8)
@@ -73,12 +74,23 @@ std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

@@ -32,9 +32,8 @@ Peak PeakAt(const ForceCurve& c, std::size_t i) {
 void ValidateCurve(const ForceCurve& c) {
   const std::size_t n = c.time_s.size();
   if (c.force_N.size() != n || (!c.displacement_m.empty() && c.displacement_m.size() != n))
-    ThrowInput(Name(c) + ": " + std::to_string(n) + " times, " +
-               std::to_string(c.force_N.size()) + " forces and " +
-               std::to_string(c.displacement_m.size()) +
+    ThrowInput(Name(c) + ": " + std::to_string(n) + " times, " + std::to_string(c.force_N.size()) +
+               " forces and " + std::to_string(c.displacement_m.size()) +
                " displacements; expected equal lengths (displacement may be empty)");
   if (n < 2) ThrowInput(Name(c) + ": " + std::to_string(n) + " point(s); expected at least 2");
   for (std::size_t i = 0; i < n; ++i) {
@@ -123,7 +122,8 @@ std::optional<Peak> FindBreakPeak(const ForceCurve& c, double min_drop_fraction)
   for (std::size_t i = 1; i < c.force_N.size(); ++i) {
     if (c.force_N[i] > c.force_N[best]) {
       best = i;
-    } else if (c.force_N[best] > 0.0 && c.force_N[i] < (1.0 - min_drop_fraction) * c.force_N[best]) {
+    } else if (c.force_N[best] > 0.0 &&
+               c.force_N[i] < (1.0 - min_drop_fraction) * c.force_N[best]) {
       return PeakAt(c, best);
     }
   }

@@ -5,8 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "bond_model/error.h"
@@ -36,15 +36,24 @@ std::size_t Utf8SequenceLength(const std::string& s, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n = 0;
   unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c == 0xE0) n = 3, lo = 0xA0;
-  else if (c >= 0xE1 && c <= 0xEC) n = 3;
-  else if (c == 0xED) n = 3, hi = 0x9F;
-  else if (c >= 0xEE && c <= 0xEF) n = 3;
-  else if (c == 0xF0) n = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) n = 4;
-  else if (c == 0xF4) n = 4, hi = 0x8F;
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
+  else if (c == 0xE0)
+    n = 3, lo = 0xA0;
+  else if (c >= 0xE1 && c <= 0xEC)
+    n = 3;
+  else if (c == 0xED)
+    n = 3, hi = 0x9F;
+  else if (c >= 0xEE && c <= 0xEF)
+    n = 3;
+  else if (c == 0xF0)
+    n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3)
+    n = 4;
+  else if (c == 0xF4)
+    n = 4, hi = 0x8F;
+  else
+    return 0;
   if (i + n > s.size()) return 0;
   if (b(i + 1) < lo || b(i + 1) > hi) return 0;
   for (std::size_t k = 2; k < n; ++k)
@@ -199,8 +208,8 @@ std::string ReadFileBytes(const std::filesystem::path& path) {
 
 TextLines DecodeText(const std::string& bytes, const std::string& file) {
   TextLines out;
-  if (bytes.size() >= 2 && ((bytes[0] == '\xFF' && bytes[1] == '\xFE') ||
-                            (bytes[0] == '\xFE' && bytes[1] == '\xFF')))
+  if (bytes.size() >= 2 &&
+      ((bytes[0] == '\xFF' && bytes[1] == '\xFE') || (bytes[0] == '\xFE' && bytes[1] == '\xFF')))
     ThrowInputAt(file, 1, "encoding",
                  "UTF-16 text; expected UTF-8 (re-save the export as UTF-8 text)");
   std::size_t start = 0;
@@ -227,14 +236,21 @@ std::vector<Field> SplitFields(std::string_view line, char delimiter) {
     if (i < line.size() && line[i] == '"') {
       f.quoted = true;
       for (++i; i < line.size(); ++i) {
-        if (line[i] != '"') { f.text += line[i]; continue; }
-        if (i + 1 < line.size() && line[i + 1] == '"') { f.text += '"'; ++i; continue; }
+        if (line[i] != '"') {
+          f.text += line[i];
+          continue;
+        }
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          f.text += '"';
+          ++i;
+          continue;
+        }
         ++i;
         break;
       }
       const std::size_t end = line.find(delimiter, i);
-      f.text = Trim(f.text) + Trim(line.substr(i, end == std::string_view::npos ? line.npos
-                                                                               : end - i));
+      f.text =
+          Trim(f.text) + Trim(line.substr(i, end == std::string_view::npos ? line.npos : end - i));
       i = end;
     } else {
       const std::size_t end = line.find(delimiter, i);
@@ -248,8 +264,8 @@ std::vector<Field> SplitFields(std::string_view line, char delimiter) {
   return fields;
 }
 
-double ParseNumber(const Field& field, char delimiter, DecimalStyle& style,
-                   const std::string& file, int line, const std::string& column) {
+double ParseNumber(const Field& field, char delimiter, DecimalStyle& style, const std::string& file,
+                   int line, const std::string& column) {
   if (IsNanOrInf(field.text))
     ThrowInputAt(file, line, column,
                  "'" + field.text + "' (NaN or infinity); expected a finite number");

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +20,7 @@ namespace {
 
 std::string Num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+  std::snprintf(buf, sizeof buf, "%.10g", v == 0.0 ? 0.0 : v);  // no "-0" after a sign flip
   return buf;
 }
 
@@ -40,7 +41,8 @@ std::string AllCurvesCsv(const std::vector<ForceCurve>& curves) {
   std::ostringstream out;
   out << "test,time_s,displacement_mm,force_N\n";
   for (const ForceCurve& c : curves)
-    for (std::size_t i = 0; i < c.time_s.size(); ++i) out << CsvField(c.name) << ',' << Row(c, i) << '\n';
+    for (std::size_t i = 0; i < c.time_s.size(); ++i)
+      out << CsvField(c.name) << ',' << Row(c, i) << '\n';
   return out.str();
 }
 
@@ -63,8 +65,8 @@ nlohmann::json TestJson(const ForceCurve& c, const TestInfo& t, const std::strin
           {"last_line", t.last_line},
           {"units_in_file",
            {{"force", t.force_unit},
-            {"distance", t.distance_unit.empty() ? nlohmann::json(nullptr)
-                                                 : nlohmann::json(t.distance_unit)},
+            {"distance",
+             t.distance_unit.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.distance_unit)},
             {"time", t.time_unit},
             {"from", t.units_from}}},
           {"has_displacement", !c.displacement_m.empty()},
@@ -81,22 +83,59 @@ nlohmann::json ImportJson(const ImportResult& r, const std::vector<std::string>&
     tests.push_back(TestJson(r.curves[k], s.tests[k], files[k]));
     rows += s.tests[k].rows;
   }
-  nlohmann::json j = {{"source_file", s.file},   {"format", s.format},
-                      {"delimiter", s.delimiter}, {"decimal_comma", s.decimal_comma},
-                      {"utf8_bom", s.had_bom},    {"crlf", s.crlf},
-                      {"header_line", s.header_line}, {"sign_flipped", s.sign_flipped},
-                      {"rows", rows},             {"test_count", r.curves.size()},
+  nlohmann::json j = {{"source_file", s.file},
+                      {"format", s.format},
+                      {"delimiter", s.delimiter},
+                      {"decimal_comma", s.decimal_comma},
+                      {"utf8_bom", s.had_bom},
+                      {"crlf", s.crlf},
+                      {"header_line", s.header_line},
+                      {"sign_flipped", s.sign_flipped},
+                      {"rows", rows},
+                      {"test_count", r.curves.size()},
                       {"output_units", {{"time", "s"}, {"displacement", "mm"}, {"force", "N"}}},
-                      {"tests", tests},           {"header_lines", s.header_lines},
-                      {"notes", s.notes},         {"bpmcal_version", kVersion}};
+                      {"tests", tests},
+                      {"header_lines", s.header_lines},
+                      {"notes", s.notes},
+                      {"bpmcal_version", kVersion}};
   if (!manifest.empty()) j["manifest"] = manifest;
   return j;
+}
+
+// For the plot only: at most 2 * kPlotBuckets points per curve, keeping the smallest and the
+// largest force of each bucket of samples (in time order), so peaks and drops stay visible.
+constexpr std::size_t kPlotBuckets = 2000;
+
+void Downsample(const ForceCurve& c, std::vector<double>* t, std::vector<double>* f) {
+  const std::size_t n = c.time_s.size();
+  if (n <= 2 * kPlotBuckets) {
+    *t = c.time_s;
+    *f = c.force_N;
+    return;
+  }
+  for (std::size_t b = 0; b < kPlotBuckets; ++b) {
+    const std::size_t lo = b * n / kPlotBuckets, hi = (b + 1) * n / kPlotBuckets;
+    std::size_t i_min = lo, i_max = lo;
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (c.force_N[i] < c.force_N[i_min]) i_min = i;
+      if (c.force_N[i] > c.force_N[i_max]) i_max = i;
+    }
+    for (std::size_t i : {std::min(i_min, i_max), std::max(i_min, i_max)}) {
+      if (!t->empty() && t->back() == c.time_s[i]) continue;
+      t->push_back(c.time_s[i]);
+      f->push_back(c.force_N[i]);
+    }
+  }
 }
 
 std::string CurvesSvg(const ImportResult& r) {
   plot::Figure f("Force against time: " + std::filesystem::path(r.summary.file).filename().string(),
                  "Time (s)", "Force (N)");
-  for (const ForceCurve& c : r.curves) f.AddLine(c.name, c.time_s, c.force_N);
+  for (const ForceCurve& c : r.curves) {
+    std::vector<double> t, force;
+    Downsample(c, &t, &force);
+    f.AddLine(c.name, std::move(t), std::move(force));
+  }
   return f.ToSvg();
 }
 
@@ -106,8 +145,10 @@ std::string SafeFileStem(const std::string& test_name) {
   std::string s;
   for (unsigned char c : test_name) {
     const bool keep = std::isalnum(c) || c == '.' || c == '-' || c == '_';
-    if (keep) s += static_cast<char>(c);
-    else if (s.empty() || s.back() != '_') s += '_';
+    if (keep)
+      s += static_cast<char>(c);
+    else if (s.empty() || s.back() != '_')
+      s += '_';
   }
   while (!s.empty() && (s.front() == '.' || s.front() == '_')) s.erase(0, 1);
   while (!s.empty() && s.back() == '_') s.pop_back();

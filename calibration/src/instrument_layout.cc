@@ -43,8 +43,8 @@ ColumnKind KindOf(const std::string& name) {
   static const std::set<std::string> kForce = {"force", "load", "compressive load",
                                                "compressive force"};
   static const std::set<std::string> kDistance = {
-      "distance", "displacement", "extension", "compressive extension",
-      "compressive displacement", "position"};
+      "distance", "displacement", "extension", "compressive extension", "compressive displacement",
+      "position"};
   static const std::set<std::string> kTime = {"time", "test time", "elapsed time"};
   if (kForce.count(name)) return ColumnKind::kForce;
   if (kDistance.count(name)) return ColumnKind::kDistance;
@@ -89,8 +89,8 @@ std::optional<Candidate> HeaderCandidate(const std::string& line) {
 }
 
 bool Bracketed(const std::string& s) {
-  return s.size() >= 2 && ((s.front() == '(' && s.back() == ')') ||
-                           (s.front() == '[' && s.back() == ']'));
+  return s.size() >= 2 &&
+         ((s.front() == '(' && s.back() == ')') || (s.front() == '[' && s.back() == ']'));
 }
 
 // A Bluehill 2/3 units row under a names row without inline units: "(sec),(mm),(N)".
@@ -117,11 +117,10 @@ bool IsRawDataLine(const std::string& line) {
 bool LooksLikeDataRow(const std::string& line) {
   for (char d : {'\t', ';', ','}) {
     const auto fields = SplitFields(line, d);
-    if (fields.size() >= 2 && std::all_of(fields.begin(), fields.end(), [](const Field& f) {
-          return f.text.empty() || LooksLikeNumber(f.text);
-        }) && std::any_of(fields.begin(), fields.end(), [](const Field& f) {
-          return !f.text.empty();
-        }))
+    if (fields.size() >= 2 &&
+        std::all_of(fields.begin(), fields.end(),
+                    [](const Field& f) { return f.text.empty() || LooksLikeNumber(f.text); }) &&
+        std::any_of(fields.begin(), fields.end(), [](const Field& f) { return !f.text.empty(); }))
       return true;
   }
   return false;
@@ -164,8 +163,7 @@ void GroupTests(Layout& layout, const std::string& file) {
     if (g.force != -1 && g.time != -1) continue;
     const Column& c = layout.columns[g.force != -1 ? g.force : g.time != -1 ? g.time : g.distance];
     ThrowInputAt(file, layout.header_index + 1, ColumnLabel(c),
-                 "test " + std::to_string(t + 1) + " has no " +
-                     (g.force == -1 ? "Force" : "Time") +
+                 "test " + std::to_string(t + 1) + " has no " + (g.force == -1 ? "Force" : "Time") +
                      " column; expected a Force and a Time column (and optionally Distance) for "
                      "each test, side by side");
   }
@@ -204,8 +202,8 @@ std::string NameFromMetadata(const std::vector<std::string>& lines, int header_i
     const std::vector<Field> rest = SplitFields(lines[i].substr(colon + 1), ',');
     if (rest.size() < 2 || rest[1].text.empty()) continue;
     const std::string key = Lower(lines[i].substr(0, colon) + " " + rest[0].text);
-    const bool about_sample = key.find("specimen") != std::string::npos ||
-                              key.find("sample") != std::string::npos;
+    const bool about_sample =
+        key.find("specimen") != std::string::npos || key.find("sample") != std::string::npos;
     const bool is_name = key.find("name") != std::string::npos ||
                          key.find("label") != std::string::npos ||
                          key.find(" id") != std::string::npos;
@@ -231,8 +229,8 @@ void NameTests(Layout& l, const std::vector<std::string>& lines, const std::stri
   for (std::size_t t = 0; t < l.tests.size(); ++t) {
     std::string name = names[t];
     for (int k = 2; used.count(name); ++k) name = names[t] + " #" + std::to_string(k);
-    if (name != names[t]) l.notes.push_back("duplicate test name '" + names[t] + "' renamed '" +
-                                            name + "'");
+    if (name != names[t])
+      l.notes.push_back("duplicate test name '" + names[t] + "' renamed '" + name + "'");
     used.insert(name);
     l.tests[t].name = name;
   }
@@ -252,8 +250,9 @@ void ResolveFormat(Layout& l, const std::vector<std::string>& lines, const std::
                  "a Bluehill 2/3 units row; expected a TA.XT plus export (format taxt) whose "
                  "header carries the units, e.g. 'Force (g)'");
   if (wanted == InstrumentFormat::kTaxt && l.format != DetectedFormat::kTaxt) {
-    l.notes.push_back("read as a TA.XT plus export as requested (it looks like Bluehill "
-                      "Universal)");
+    l.notes.push_back(
+        "read as a TA.XT plus export as requested (it looks like Bluehill "
+        "Universal)");
     l.format = DetectedFormat::kTaxt;
   }
   if (wanted == InstrumentFormat::kBluehill && l.format == DetectedFormat::kTaxt) {
@@ -302,9 +301,12 @@ Layout FindLayout(const std::vector<std::string>& lines, const std::string& file
 
 std::string FormatName(DetectedFormat format) {
   switch (format) {
-    case DetectedFormat::kTaxt: return "taxt";
-    case DetectedFormat::kBluehill23: return "bluehill-2/3";
-    case DetectedFormat::kBluehillUniversal: break;
+    case DetectedFormat::kTaxt:
+      return "taxt";
+    case DetectedFormat::kBluehill23:
+      return "bluehill-2/3";
+    case DetectedFormat::kBluehillUniversal:
+      break;
   }
   return "bluehill-universal";
 }

@@ -33,8 +33,7 @@ struct TestUnits {
 // Everything one parse needs; the steps are methods so each stays short.
 class Parser {
  public:
-  Parser(const std::string& file, const ReaderOptions& options)
-      : file_(file), options_(options) {}
+  Parser(const std::string& file, const ReaderOptions& options) : file_(file), options_(options) {}
 
   ImportResult Parse(const std::string& bytes);
 
@@ -85,17 +84,18 @@ UnitInfo Parser::ResolveUnit(const Column& c, Quantity q, bool* from_options) co
   if (c.unit.empty()) {
     if (option.empty())
       ThrowInputAt(file_, line, where,
-                   "no " + QuantityName(q) + " unit in the file and none given; expected the "
-                   "unit in the header, e.g. 'Force (g)', or given as " + flag + " (one of " +
-                   KnownUnits(q) + ")");
+                   "no " + QuantityName(q) +
+                       " unit in the file and none given; expected the "
+                       "unit in the header, e.g. 'Force (g)', or given as " +
+                       flag + " (one of " + KnownUnits(q) + ")");
     *from_options = true;
     return *LookUpUnit(q, option);  // options were validated
   }
   const auto unit = LookUpUnit(q, c.unit);
   if (!unit)
-    ThrowInputAt(file_, line, where,
-                 "unknown " + QuantityName(q) + " unit '" + c.unit + "'; expected one of " +
-                     KnownUnits(q));
+    ThrowInputAt(
+        file_, line, where,
+        "unknown " + QuantityName(q) + " unit '" + c.unit + "'; expected one of " + KnownUnits(q));
   if (!option.empty() && LookUpUnit(q, option)->symbol != unit->symbol)
     ThrowInputAt(file_, line, where,
                  "the file says '" + c.unit + "' but " + flag + " " + option +
@@ -104,8 +104,7 @@ UnitInfo Parser::ResolveUnit(const Column& c, Quantity q, bool* from_options) co
   return *unit;
 }
 
-double Parser::Cell(const std::vector<Field>& fields, int line, const TestColumns& t,
-                    int column) {
+double Parser::Cell(const std::vector<Field>& fields, int line, const TestColumns& t, int column) {
   const Column& c = layout_.columns[column];
   return ParseNumber(fields[c.field], layout_.delimiter, style_, file_, line, Label(t, column));
 }
@@ -211,8 +210,7 @@ void Parser::CheckCounts() const {
   const int first_data_line = layout_.data_index + 1;
   if (std::all_of(raw_.begin(), raw_.end(), [](const RawTest& r) { return r.time.empty(); }))
     ThrowInputAt(file_, first_data_line, "table",
-                 "no data rows below the header (line " +
-                     std::to_string(layout_.header_index + 1) +
+                 "no data rows below the header (line " + std::to_string(layout_.header_index + 1) +
                      "); expected rows of numbers under the column header");
   for (std::size_t t = 0; t < raw_.size(); ++t) {
     const TestColumns& g = layout_.tests[t];
@@ -221,8 +219,9 @@ void Parser::CheckCounts() const {
                    "test '" + g.name + "' has no data rows; expected at least two");
     if (raw_[t].time.size() == 1)
       ThrowInputAt(file_, raw_[t].line[0], Label(g, g.time),
-                   "test '" + g.name + "' has a single data row; expected at least two rows "
-                   "to form a curve");
+                   "test '" + g.name +
+                       "' has a single data row; expected at least two rows "
+                       "to form a curve");
   }
 }
 
@@ -251,9 +250,13 @@ ImportResult Parser::Assemble() const {
   for (std::size_t t = 0; t < raw_.size(); ++t) {
     const TestColumns& g = layout_.tests[t];
     const TestUnits& u = units_[t];
-    TestInfo info{g.name, u.force.symbol, g.distance >= 0 ? u.distance.symbol : "",
-                  u.time.symbol, u.from_options ? "options" : "file",
-                  static_cast<int>(raw_[t].time.size()), raw_[t].line.front(),
+    TestInfo info{g.name,
+                  u.force.symbol,
+                  g.distance >= 0 ? u.distance.symbol : "",
+                  u.time.symbol,
+                  u.from_options ? "options" : "file",
+                  static_cast<int>(raw_[t].time.size()),
+                  raw_[t].line.front(),
                   raw_[t].line.back()};
     ForceCurve c{g.name, {}, {}, {}, file_};
     const double fs = u.force.to_si * Sign(layout_.columns[g.force]);
@@ -321,9 +324,9 @@ std::string Lower(std::string_view s) {
 }  // namespace
 
 bool ReaderOptions::IsValid(std::string* error) const {
-  const std::pair<Quantity, const std::string*> units[] = {
-      {Quantity::kForce, &force_unit}, {Quantity::kDistance, &distance_unit},
-      {Quantity::kTime, &time_unit}};
+  const std::pair<Quantity, const std::string*> units[] = {{Quantity::kForce, &force_unit},
+                                                           {Quantity::kDistance, &distance_unit},
+                                                           {Quantity::kTime, &time_unit}};
   for (const auto& [q, value] : units) {
     if (value->empty() || LookUpUnit(q, *value)) continue;
     if (error)

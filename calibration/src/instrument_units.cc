@@ -14,21 +14,28 @@ struct Spelling {
 };
 
 const std::vector<Spelling>& Table(Quantity q) {
-  static const std::vector<Spelling> kForce = {
-      {"g", "g", kGramForceN},        {"gf", "g", kGramForceN},
-      {"kg", "kg", kKilogramForceN},  {"kgf", "kg", kKilogramForceN},
-      {"n", "N", 1.0},                {"kn", "kN", 1e3},
-      {"lb", "lb", kPoundForceN},     {"lbf", "lb", kPoundForceN},
-      {"oz", "oz", kOunceForceN},     {"ozf", "oz", kOunceForceN}};
+  static const std::vector<Spelling> kForce = {{"g", "g", kGramForceN},
+                                               {"gf", "g", kGramForceN},
+                                               {"kg", "kg", kKilogramForceN},
+                                               {"kgf", "kg", kKilogramForceN},
+                                               {"n", "N", 1.0},
+                                               {"kn", "kN", 1e3},
+                                               {"lb", "lb", kPoundForceN},
+                                               {"lbf", "lb", kPoundForceN},
+                                               {"oz", "oz", kOunceForceN},
+                                               {"ozf", "oz", kOunceForceN}};
   static const std::vector<Spelling> kDistance = {
       {"mm", "mm", 1e-3}, {"cm", "cm", 1e-2}, {"m", "m", 1.0}, {"in", "in", 0.0254}};
   static const std::vector<Spelling> kTime = {
-      {"s", "s", 1.0},     {"sec", "s", 1.0},   {"secs", "s", 1.0}, {"second", "s", 1.0},
+      {"s", "s", 1.0},       {"sec", "s", 1.0},  {"secs", "s", 1.0},   {"second", "s", 1.0},
       {"seconds", "s", 1.0}, {"ms", "ms", 1e-3}, {"msec", "ms", 1e-3}, {"min", "min", 60.0}};
   switch (q) {
-    case Quantity::kForce: return kForce;
-    case Quantity::kDistance: return kDistance;
-    case Quantity::kTime: break;
+    case Quantity::kForce:
+      return kForce;
+    case Quantity::kDistance:
+      return kDistance;
+    case Quantity::kTime:
+      break;
   }
   return kTime;
 }
@@ -64,9 +71,12 @@ std::string KnownUnits(Quantity quantity) {
 
 std::string QuantityName(Quantity quantity) {
   switch (quantity) {
-    case Quantity::kForce: return "force";
-    case Quantity::kDistance: return "distance";
-    case Quantity::kTime: break;
+    case Quantity::kForce:
+      return "force";
+    case Quantity::kDistance:
+      return "distance";
+    case Quantity::kTime:
+      break;
   }
   return "time";
 }

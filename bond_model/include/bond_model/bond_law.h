@@ -40,6 +40,7 @@ struct BondState {
   double twist_moment = 0.0;           // N m, on j about n
   Vec3 bending_moment = Vec3::Zero();  // N m, on j, in the tangent plane
   Vec3 axis = Vec3::UnitX();           // unit vector i -> j at the previous step
+  double length = 0.0;                 // m, centre distance at the previous step
   bool broken = false;
 };
 

@@ -5,17 +5,16 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace bpm {
 
 struct ManifestInput {
-  std::string path;          // as given (relative paths stay relative)
-  std::uintmax_t size = 0;   // bytes
-  std::string sha256;        // lowercase hex of the content
+  std::string path;         // as given (relative paths stay relative)
+  std::uintmax_t size = 0;  // bytes
+  std::string sha256;       // lowercase hex of the content
 };
 
 struct Manifest {

@@ -23,9 +23,9 @@ struct Aabb {
   Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());  // m
 
   bool Empty() const { return (max.array() < min.array()).any(); }
-  Vec3 Size() const { return max - min; }                                 // m
-  Vec3 Center() const { return 0.5 * (min + max); }                       // m
-  double Diagonal() const { return Empty() ? 0.0 : Size().norm(); }       // m
+  Vec3 Size() const { return max - min; }                            // m
+  Vec3 Center() const { return 0.5 * (min + max); }                  // m
+  double Diagonal() const { return Empty() ? 0.0 : Size().norm(); }  // m
 };
 
 Aabb BoundingBox(const TriMesh& mesh);
@@ -61,8 +61,9 @@ struct WatertightReport {
   std::vector<std::array<int, 2>> open_examples, non_manifold_examples, inconsistent_examples;
 
   // Every edge shared by exactly two triangles and no degenerate triangle.
-  bool Watertight() const { return open_edges == 0 && non_manifold_edges == 0 &&
-                                   degenerate_triangles == 0; }
+  bool Watertight() const {
+    return open_edges == 0 && non_manifold_edges == 0 && degenerate_triangles == 0;
+  }
   // Watertight and every shared edge used in opposite directions.
   bool ConsistentlyOriented() const { return Watertight() && inconsistent_edges == 0; }
   // Consistently oriented with positive enclosed volume: the normals point outward.
@@ -91,10 +92,10 @@ void FlipAll(TriMesh* mesh);
 // In-place affine map x -> linear * x + offset. A map with a negative determinant (a mirror)
 // also reverses the triangles so outward stays outward.
 void Transform(TriMesh* mesh, const Mat3& linear, const Vec3& offset);
-void Translate(TriMesh* mesh, const Vec3& offset);                       // m
+void Translate(TriMesh* mesh, const Vec3& offset);  // m
 // Rotation by `angle` (rad, right-handed) about the line through `point` along `axis`.
 void Rotate(TriMesh* mesh, const Vec3& axis, double angle, const Vec3& point = Vec3::Zero());
-void Scale(TriMesh* mesh, double factor);                                // about the origin
+void Scale(TriMesh* mesh, double factor);  // about the origin
 
 // All triangles of `parts` in one mesh (vertex indices offset; vertices are not welded).
 TriMesh MergeMeshes(const std::vector<const TriMesh*>& parts);

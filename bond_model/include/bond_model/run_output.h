@@ -15,10 +15,9 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bond_model/manifest.h"
 #include "bond_model/simulation.h"
@@ -55,7 +54,8 @@ class RunWriter {
   // returns whether it did. Records new breakage events on every call. Call after every step.
   bool MaybeWrite(const Simulation& sim);
   // Writes the final frame (see options), bonds, summary; renames every file to its final name.
-  void Finish(const Simulation& sim, const nlohmann::json& summary_extra = nlohmann::json::object());
+  void Finish(const Simulation& sim,
+              const nlohmann::json& summary_extra = nlohmann::json::object());
 
   int frames_written() const { return static_cast<int>(frames_.size()); }
   double next_output_time() const { return next_time_; }
@@ -63,6 +63,7 @@ class RunWriter {
 
  private:
   void RemoveStaleOutputs() const;
+  void OpenOutputs(const Simulation& sim);
   void WriteFrame(const Simulation& sim);
   void WriteParticleRows(const Simulation& sim);
   void WriteWallRows(const Simulation& sim);
@@ -77,7 +78,7 @@ class RunWriter {
   std::vector<std::string> wall_names_;  // for walls.csv (name, or "wall<k>" when empty)
   std::vector<XdmfFrame> frames_;
   std::size_t breakage_written_ = 0;
-  double next_time_ = 0.0;   // s
+  double next_time_ = 0.0;          // s
   long long last_frame_step_ = -1;  // step of the last frame written
   bool begun_ = false, finished_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -13,19 +13,19 @@
 namespace bpm {
 
 struct RunFrameInfo {
-  int index = 0;        // frame number, /frames/<index as 6 digits>
-  double time = 0.0;    // s
-  long long step = 0;   // engine step of the frame
-  int particles = 0;    // active spheres in the frame
+  int index = 0;       // frame number, /frames/<index as 6 digits>
+  double time = 0.0;   // s
+  long long step = 0;  // engine step of the frame
+  int particles = 0;   // active spheres in the frame
 };
 
 struct RunFrame {
   RunFrameInfo info;
-  std::vector<int> id;                   // particle index in the simulation
-  std::vector<Vec3> position;            // m
-  std::vector<Vec3> velocity;            // m/s
-  std::vector<Vec3> angular_velocity;    // rad/s
-  std::vector<double> radius;            // m
+  std::vector<int> id;                 // particle index in the simulation
+  std::vector<Vec3> position;          // m
+  std::vector<Vec3> velocity;          // m/s
+  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<double> radius;          // m
 };
 
 // Frames in order. Throws bpm::Error kInput for a missing, unfinished or non-HDF5 file.

@@ -17,24 +17,26 @@
 #include <string>
 #include <vector>
 
+#include "bond_model/plot_axis.h"
+
 namespace bpm::plot {
 
 enum class Style { kLine, kMarkers, kLineAndMarkers, kBars };
 
 struct Series {
-  std::string name;               // legend entry; an empty name is left out of the legend
-  std::vector<double> x;          // data coordinate; for bars: ignored (category index)
-  std::vector<double> y;          // data coordinate
+  std::string name;       // legend entry; an empty name is left out of the legend
+  std::vector<double> x;  // data coordinate; for bars: ignored (category index)
+  std::vector<double> y;  // data coordinate
   Style style = Style::kLine;
-  std::string color;              // any SVG colour; empty: the next colour of the palette
-  bool dashed = false;            // dashed line (e.g. a simulation over an experiment)
+  std::string color;    // any SVG colour; empty: the next colour of the palette
+  bool dashed = false;  // dashed line (e.g. a simulation over an experiment)
 };
 
 struct Axis {
-  std::string label;              // with its unit, e.g. "Time (s)"
-  bool log = false;               // log10 scale; values <= 0 are skipped
-  std::optional<double> min;      // fixed lower end; otherwise automatic with padding
-  std::optional<double> max;      // fixed upper end; otherwise automatic with padding
+  std::string label;          // with its unit, e.g. "Time (s)"
+  bool log = false;           // log10 scale; values <= 0 are skipped
+  std::optional<double> min;  // fixed lower end; otherwise automatic with padding
+  std::optional<double> max;  // fixed upper end; otherwise automatic with padding
 };
 
 // One plot panel. On a bar chart (any kBars series) the x axis is categorical: category i sits
@@ -102,27 +104,6 @@ class MultiPanel {
   std::vector<Figure> panels_;
   std::string title_;
 };
-
-// Tick positions on [lo, hi] with a step of 1, 2 or 5 times a power of ten: the smallest such
-// step that gives at most max_ticks ticks. Empty when lo or hi is not finite or hi < lo.
-std::vector<double> NiceTicks(double lo, double hi, int max_ticks = 8);
-
-// Ticks for a log10 axis on [lo, hi] (lo > 0): the powers of ten inside (every n-th decade when
-// there are many); when fewer than two decades lie inside, the linear NiceTicks instead.
-std::vector<double> LogTicks(double lo, double hi, int max_ticks = 8);
-
-struct Range {
-  double lo = 0.0;
-  double hi = 1.0;
-};
-
-// The finite values' span (positive values only when log), padded by padding_fraction of the
-// span on each side (of the decades on a log axis); a zero span is widened so that lo < hi.
-// With no usable value: [0, 1] (or [1, 10] on a log axis).
-Range AutoRange(const std::vector<double>& values, bool log, double padding_fraction = 0.05);
-
-// A tick label: up to 6 significant digits, no trailing noise ("0.3", "1e+06", "-2.5").
-std::string FormatTick(double value, double step);
 
 // The colour of the i-th series when none is given (Okabe-Ito, colour-blind safe).
 const std::string& PaletteColor(std::size_t i);

@@ -11,16 +11,17 @@ namespace bpm {
 
 // One mesh wall in one frame: datasets <group>/vertices (V x 3) and <group>/triangles (T x 3).
 struct XdmfMesh {
-  std::string name;       // wall name (display)
-  std::string h5_group;   // e.g. "/frames/000003/walls/wheel"
+  std::string name;      // wall name (display)
+  std::string h5_group;  // e.g. "/frames/000003/walls/wheel"
   long long vertices = 0;
   long long triangles = 0;
 };
 
-// One frame: datasets <group>/{position,velocity,angular_velocity,radius,id,material,force}.
+// One frame: datasets <group>/{position,velocity,angular_velocity,radius,id,material,force}
+// and <group>/vertex_index (0..N-1, the Polyvertex connectivity).
 struct XdmfFrame {
-  double time = 0.0;      // s
-  std::string h5_group;   // e.g. "/frames/000003"
+  double time = 0.0;     // s
+  std::string h5_group;  // e.g. "/frames/000003"
   long long particles = 0;
   std::vector<XdmfMesh> meshes;
 };

@@ -41,8 +41,8 @@ struct DecimalStyle {
 // Parses a non-empty field as a finite number. With a tab or semicolon delimiter a decimal comma
 // is accepted ("12,5"); in quoted fields thousands separators are accepted ("1,234.5").
 // Throws kInput at file:line: field for text, NaN/inf, or mixed decimal separators.
-double ParseNumber(const Field& field, char delimiter, DecimalStyle& style,
-                   const std::string& file, int line, const std::string& column);
+double ParseNumber(const Field& field, char delimiter, DecimalStyle& style, const std::string& file,
+                   int line, const std::string& column);
 
 // True if the text would parse as a number under some delimiter ("12.5", "12,5", "-1e3").
 bool LooksLikeNumber(std::string_view text);

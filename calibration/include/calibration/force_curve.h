@@ -8,11 +8,11 @@
 namespace bpm {
 
 struct ForceCurve {
-  std::string name;                   // test name (from the file, or derived from its name)
-  std::vector<double> time_s;         // s, strictly increasing
-  std::vector<double> displacement_m; // m, indenter travel; empty when the export has none
-  std::vector<double> force_N;        // N, compression positive
-  std::string source_file;            // file it was read from; empty for synthetic curves
+  std::string name;                    // test name (from the file, or derived from its name)
+  std::vector<double> time_s;          // s, strictly increasing
+  std::vector<double> displacement_m;  // m, indenter travel; empty when the export has none
+  std::vector<double> force_N;         // N, compression positive
+  std::string source_file;             // file it was read from; empty for synthetic curves
 };
 
 }  // namespace bpm

@@ -4,17 +4,17 @@
 //   <test>.csv    time_s,displacement_mm,force_N        one file per test (name made file-safe)
 //   import.json   what was read: format, delimiter, units, rows, tests, peak per test, notes,
 //                 and the manifest (version, input file and its SHA-256)
-//   curves.svg    force against time, one series per test
+//   curves.svg    force against time, one series per test (a long curve is drawn from the
+//                 minimum and maximum force of 2000 buckets, so peaks stay visible)
 //
 // Every file is built in memory first, so a failure leaves nothing behind; a new folder is
 // written under a temporary name and renamed into place when complete.
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "calibration/instrument_reader.h"
 

@@ -45,9 +45,9 @@ enum class ForceSign {
 
 struct ReaderOptions {
   InstrumentFormat format = InstrumentFormat::kAuto;  // which layout to expect
-  std::string force_unit;     // g, kg, N, kN, lb, oz; used only when the file gives no unit
-  std::string distance_unit;  // mm, cm, m, in; used only when the file gives no unit
-  std::string time_unit;      // s, ms, min; used only when the file gives no unit
+  std::string force_unit;             // g, kg, N, kN, lb, oz; used only when the file gives no unit
+  std::string distance_unit;          // mm, cm, m, in; used only when the file gives no unit
+  std::string time_unit;              // s, ms, min; used only when the file gives no unit
   ForceSign sign = ForceSign::kAuto;  // sign convention, see ForceSign
 
   // False (and *error says why) when a unit option is not a known symbol.

@@ -11,10 +11,10 @@ namespace bpm {
 
 enum class Quantity { kForce, kDistance, kTime };
 
-inline constexpr double kGramForceN = 9.80665e-3;        // N per gram-force
-inline constexpr double kKilogramForceN = 9.80665;       // N per kilogram-force
-inline constexpr double kPoundForceN = 4.4482216152605;  // N per pound-force
-inline constexpr double kOunceForceN = 0.27801385095378; // N per ounce-force
+inline constexpr double kGramForceN = 9.80665e-3;         // N per gram-force
+inline constexpr double kKilogramForceN = 9.80665;        // N per kilogram-force
+inline constexpr double kPoundForceN = 4.4482216152605;   // N per pound-force
+inline constexpr double kOunceForceN = 0.27801385095378;  // N per ounce-force
 
 struct UnitInfo {
   std::string symbol;  // canonical symbol: g kg N kN lb oz | mm cm m in | s ms min

@@ -1,0 +1,157 @@
+// bpmcal calibrate: fit bond parameters to texture-analyser curves; bpmcal validate: compare a
+// calibration with the paper's Table 1.
+#include <iostream>
+#include <sstream>
+
+#include "bond_model/error.h"
+#include "bond_model/paper_defaults.h"
+#include "bond_model/toml_reader.h"
+#include "calibration/bond_file.h"
+#include "calibration/calibrate.h"
+#include "calibration/calibration_report.h"
+#include "calibration/compression_config.h"
+#include "calibration/instrument_reader.h"
+#include "command.h"
+#include "progress.h"
+
+namespace {
+
+struct CalibrateArgs {
+  std::vector<std::string> data;
+  std::string config, block, out, start_bonds, fit = "all", start_scale, force_unit;
+  int global = -1, max_iterations = 0, threads = 0;
+  double speed_factor = 0.0;
+  bool no_profiles = false;
+  std::uint64_t seed = 1;
+};
+
+std::vector<bpm::BondParam> ParseFitList(const std::string& s) {
+  if (s == "all") return {bpm::kAllBondParams.begin(), bpm::kAllBondParams.end()};
+  std::vector<bpm::BondParam> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) {
+    auto p = bpm::ParseBondParam(item);
+    if (!p) bpm::ThrowInput("--fit: unknown parameter name '" + item + "' (expected one of "
+                            "normal_stiffness_per_area, shear_stiffness_per_area, "
+                            "critical_normal_stress, critical_shear_stress, disk_radius)");
+    out.push_back(*p);
+  }
+  return out;
+}
+
+// "sn=2,rb=0.5": multiply start values (used to test recovery from a poor start).
+void ApplyStartScale(const std::string& s, bpm::BondParameters* b) {
+  if (s.empty()) return;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const auto eq = item.find('=');
+    auto p = eq == std::string::npos ? std::nullopt : bpm::ParseBondParam(item.substr(0, eq));
+    if (!p) bpm::ThrowInput("--start-scale: expected NAME=FACTOR, got '" + item + "'");
+    double f = 0.0;
+    try {
+      f = std::stod(item.substr(eq + 1));
+    } catch (...) {
+      bpm::ThrowInput("--start-scale: '" + item + "': factor is not a number");
+    }
+    if (!(f > 0.0)) bpm::ThrowInput("--start-scale: factor must be > 0 in '" + item + "'");
+    bpm::Set(b, *p, bpm::Get(*b, *p) * f);
+  }
+}
+
+void ReadCalibrationConfig(const std::string& path, bpm::CalibrationOptions* o) {
+  const toml::table root = bpm::ParseTomlFile(path);
+  const toml::table* t = root["calibration"].as_table();
+  if (!t) return;
+  bpm::TomlTableReader r(*t, path, "[calibration]");
+  o->grid_points = static_cast<int>(r.Integer("grid_points", o->grid_points));
+  o->fd_step = r.Number("fd_step", o->fd_step);
+  o->max_iterations = static_cast<int>(r.Integer("max_iterations", o->max_iterations));
+  o->global_samples = static_cast<int>(r.Integer("global_samples", o->global_samples));
+  o->global_refine = static_cast<int>(r.Integer("global_refine", o->global_refine));
+  o->profiles = r.Bool("profiles", o->profiles);
+  const auto fit = r.StringArray("fit");
+  if (!fit.empty()) {
+    o->fit.clear();
+    for (const auto& f : fit) {
+      auto p = bpm::ParseBondParam(f);
+      if (!p) r.Fail("fit", "unknown parameter name '" + f + "'");
+      o->fit.push_back(*p);
+    }
+  }
+  r.Finish();
+}
+
+void AddCalibrateCommand(CLI::App& app) {
+  auto a = std::make_shared<CalibrateArgs>();
+  auto* sub = app.add_subcommand("calibrate", "Fit bond parameters to measured force-time curves "
+                                              "(Ceres), with standard errors and identifiability");
+  sub->add_option("--data", a->data, "Texture-analyser exports (TA.XT or Bluehill)")->required();
+  sub->add_option("--config", a->config, "TOML with [calibration] and [compression] tables")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--block", a->block, "Block file (default: build the block of --seed)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--seed", a->seed, "Block seed when --block is not given");
+  sub->add_option("--start", a->start_bonds, "Start values ([bonds] TOML; default: Table 1)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--start-scale", a->start_scale, "Multiply start values, e.g. sn=2,rb=0.5");
+  sub->add_option("--fit", a->fit, "Parameters to fit: all, or a comma list")->capture_default_str();
+  sub->add_option("--global", a->global, "Latin-hypercube samples before the local fit (0: none)");
+  sub->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations");
+  sub->add_option("--speed-factor", a->speed_factor, "Accelerated platen speed multiplier");
+  sub->add_option("--force-unit", a->force_unit, "Force unit when the file gives none");
+  sub->add_flag("--no-profiles", a->no_profiles, "Skip the cost profiles");
+  sub->add_option("--threads", a->threads, "Simulations run in parallel (0: default)");
+  sub->add_option("--out", a->out, "Output folder")->required();
+  sub->callback([a] {
+    bpm::CalibrationOptions o;
+    o.start = a->start_bonds.empty() ? bpm::paper::Table1Bonds() : bpm::ReadBondFile(a->start_bonds);
+    o.compression.method = bpm::CompressionMethod::kAccelerated;
+    o.compression.speed_factor = bpm::kDefaultSpeedFactor;
+    if (!a->config.empty()) {
+      o.compression = bpm::ReadCompressionConfig(a->config);
+      ReadCalibrationConfig(a->config, &o);
+    }
+    if (a->fit != "all" || a->config.empty()) o.fit = ParseFitList(a->fit);
+    ApplyStartScale(a->start_scale, &o.start);
+    if (a->global >= 0) o.global_samples = a->global;
+    if (a->max_iterations > 0) o.max_iterations = a->max_iterations;
+    if (a->speed_factor > 0) o.compression.speed_factor = a->speed_factor;
+    if (a->no_profiles) o.profiles = false;
+    o.threads = a->threads;
+    std::string why;
+    if (!o.IsValid(&why)) bpm::ThrowInput("calibration: " + why);
+    // Everything is read and checked before the first simulation.
+    bpm::ReaderOptions ro;
+    ro.force_unit = a->force_unit;
+    std::vector<bpm::ForceCurve> curves;
+    for (const auto& f : a->data) {
+      const bpm::ImportResult r = bpm::ReadInstrumentFile(f, ro);
+      curves.insert(curves.end(), r.curves.begin(), r.curves.end());
+    }
+    bpm::Block block;
+    if (a->block.empty()) {
+      bpm::BlockOptions bo;
+      bo.seed = a->seed;
+      block = bpm::BuildBlock(bo);
+    } else {
+      block = bpm::LoadBlock(a->block);
+    }
+    std::cerr << "calibrate: " << curves.size() << " curve(s), " << block.size()
+              << " granules, fitting " << o.fit.size() << " parameter(s)\n";
+    const bpm::CalibrationSummary s = bpm::Calibrate(o, curves, block, [](const std::string& line) {
+      if (!std::getenv("BPMCAL_QUIET")) std::cerr << "calibrate: " << line << "\n";
+    });
+    bpm::WriteCalibrationOutputs(a->out, o, s, a->data);
+    std::cout << s.FullReport() << "calibrate: results in " << a->out << "\n";
+  });
+
+  auto path = std::make_shared<std::string>();
+  auto* val = app.add_subcommand("validate", "Print calibrated bond parameters beside the paper's "
+                                             "Table 1 (calibrated.toml or report.json)");
+  val->add_option("FILE", *path, "calibrated.toml or report.json")->required();
+  val->callback([path] { std::cout << bpm::ValidateAgainstTable1(*path); });
+}
+
+BPMCAL_REGISTER_COMMAND(40, AddCalibrateCommand);
+
+}  // namespace

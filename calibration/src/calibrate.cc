@@ -1,0 +1,386 @@
+// Calibrate(): the Ceres fit, the global stage, the covariance and the identifiability report.
+#include "calibration/calibrate.h"
+
+#include <ceres/ceres.h>
+#include <ceres/covariance.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "bond_model/error.h"
+#include "calibration/calibration_objective.h"
+#include "calibration/curve_ops.h"
+
+namespace bpm {
+
+bool CalibrationOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (fit.empty()) return fail("no parameter to fit");
+  for (std::size_t a = 0; a < fit.size(); ++a)
+    for (std::size_t b = a + 1; b < fit.size(); ++b)
+      if (fit[a] == fit[b]) return fail(std::string("parameter ") + Name(fit[a]) + " listed twice");
+  if (!bounds.empty() && bounds.size() != kAllBondParams.size())
+    return fail("bounds must be given for all five parameters or none");
+  for (BondParam p : fit) {
+    const ParamBounds bd = bounds.empty() ? DefaultBounds(p) : bounds[static_cast<int>(p)];
+    const double v = Get(start, p);
+    if (!(bd.lower > 0.0 && bd.upper > bd.lower))
+      return fail(std::string("bounds of ") + Name(p) + " must satisfy 0 < lower < upper");
+    if (!(v >= bd.lower && v <= bd.upper)) {
+      std::ostringstream s;
+      s << "the start " << Name(p) << " = " << v << " " << Unit(p) << " lies outside its bounds ["
+        << bd.lower << ", " << bd.upper << "]";
+      return fail(s.str());
+    }
+  }
+  if (start.disk_scale > 0.0) return fail("give the start disk radius in metres, not as a scale");
+  if (grid_points < 5) return fail("grid_points must be >= 5");
+  if (!(fd_step > 0.0 && fd_step < 1.0)) return fail("fd_step must be in (0, 1)");
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (global_samples < 0 || global_refine < 1) return fail("global_samples >= 0, global_refine >= 1");
+  std::string why;
+  if (!compression.IsValid(&why)) return fail("compression: " + why);
+  return true;
+}
+
+namespace {
+
+// Ceres cost: one parameter block (theta), forward-difference Jacobian computed as one batch of
+// simulations (parallel), backward where the forward step would leave the bounds.
+class DemCost : public ceres::CostFunction {
+ public:
+  DemCost(CurveObjective* obj, Eigen::VectorXd upper, double h)
+      : obj_(obj), upper_(std::move(upper)), h_(h) {
+    mutable_parameter_block_sizes()->push_back(obj->num_params());
+    set_num_residuals(obj->num_residuals());
+  }
+
+  bool Evaluate(double const* const* params, double* residuals, double** jac) const override {
+    const int n = obj_->num_params(), m = obj_->num_residuals();
+    const Eigen::VectorXd theta = Eigen::Map<const Eigen::VectorXd>(params[0], n);
+    std::vector<Eigen::VectorXd> pts{theta};
+    std::vector<double> step(n, h_);
+    if (jac && jac[0])
+      for (int k = 0; k < n; ++k) {
+        if (theta[k] + h_ > upper_[k]) step[k] = -h_;
+        Eigen::VectorXd t = theta;
+        t[k] += step[k];
+        pts.push_back(t);
+      }
+    std::vector<Eigen::VectorXd> rs;
+    const auto ok = obj_->Batch(pts, &rs);
+    if (!ok[0]) return false;
+    Eigen::Map<Eigen::VectorXd>(residuals, m) = rs[0];
+    if (jac && jac[0]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jac[0], m, n);
+      for (int k = 0; k < n; ++k) {
+        if (!ok[k + 1]) return false;
+        J.col(k) = (rs[k + 1] - rs[0]) / step[k];
+      }
+    }
+    return true;
+  }
+
+ private:
+  CurveObjective* obj_;
+  Eigen::VectorXd upper_;
+  double h_;
+};
+
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ProgressCallback(const CalibrationProgress& p, const CurveObjective& o, int start)
+      : progress_(p), obj_(o), start_(start) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (progress_) {
+      std::ostringstream line;
+      line.precision(4);
+      line << "start " << start_ << " iteration " << s.iteration << ": cost " << s.cost
+           << (s.step_is_successful ? "" : " (step rejected)") << ", evaluations "
+           << obj_.evaluations();
+      progress_(line.str());
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const CalibrationProgress& progress_;
+  const CurveObjective& obj_;
+  int start_;
+};
+
+double Cost(const Eigen::VectorXd& r) { return 0.5 * r.squaredNorm(); }
+
+// Latin hypercube in the theta box, deterministic for the seed.
+std::vector<Eigen::VectorXd> LatinHypercube(int samples, const Eigen::VectorXd& lo,
+                                            const Eigen::VectorXd& hi, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const int n = static_cast<int>(lo.size());
+  std::vector<Eigen::VectorXd> pts(samples, Eigen::VectorXd(n));
+  for (int k = 0; k < n; ++k) {
+    std::vector<int> perm(samples);
+    for (int i = 0; i < samples; ++i) perm[i] = i;
+    for (int i = samples - 1; i > 0; --i) std::swap(perm[i], perm[rng() % (i + 1)]);
+    for (int i = 0; i < samples; ++i) {
+      const double u = (perm[i] + static_cast<double>(rng() >> 11) * 0x1.0p-53) / samples;
+      pts[i][k] = lo[k] + u * (hi[k] - lo[k]);
+    }
+  }
+  return pts;
+}
+
+void Identify(CalibrationSummary* s, const Eigen::MatrixXd& cov_theta) {
+  const int n = static_cast<int>(s->parameters.size());
+  for (int a = 0; a < n; ++a) {
+    FittedParameter& fp = s->parameters[a];
+    double worst = 0.0;
+    int partner = -1;
+    for (int b = 0; b < n; ++b)
+      if (b != a && std::abs(s->correlation(a, b)) > worst) {
+        worst = std::abs(s->correlation(a, b));
+        partner = b;
+      }
+    const bool weak = !(fp.relative_error <= 0.25);
+    const bool tied = worst > 0.98;
+    fp.determined = !weak && !tied;
+    if (fp.determined) continue;
+    const BondParam p = fp.param;
+    const BondParam q = partner >= 0 ? s->parameters[partner].param : p;
+    auto is = [](BondParam x, BondParam y, BondParam u, BondParam v) {
+      return (x == u && y == v) || (x == v && y == u);
+    };
+    std::ostringstream why;
+    why.precision(3);
+    if (tied && is(p, q, BondParam::kNormalStiffness, BondParam::kDiskRadius)) {
+      why << "correlated with " << Name(q) << " (r = " << s->correlation(a, partner)
+          << "): the elastic slope sees S_n R_B^2 (k = S_n pi R_B^2), not S_n and R_B apart";
+      fp.suggestion = "fix disk_radius and fit normal_stiffness_per_area (or fit S_n R_B^2)";
+    } else if (p == BondParam::kShearStiffness) {
+      why << "uniaxial compression barely loads the bonds in shear (relative standard error "
+          << fp.relative_error << ")";
+      fp.suggestion = "fix shear_stiffness_per_area (e.g. at S_n/15 as in Table 1) or add a "
+                      "shear or bending test";
+    } else if (tied) {
+      why << "correlated with " << Name(q) << " (r = " << s->correlation(a, partner)
+          << "): the curve cannot tell them apart";
+      fp.suggestion = std::string("fix one of ") + Name(p) + " and " + Name(q) +
+                      ", or add a second kind of test";
+    } else {
+      why << "the curve hardly changes with it (relative standard error " << fp.relative_error
+          << ")";
+      fp.suggestion = std::string("fix ") + Name(p) + " or add a test that loads it";
+    }
+    fp.reason = why.str();
+    s->notes.push_back(std::string(Name(p)) + " is not determined by the data: " + fp.reason +
+                       "; suggestion: " + fp.suggestion);
+  }
+  (void)cov_theta;
+}
+
+}  // namespace
+
+CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<ForceCurve>& measured_in,
+                             const Block& block, const CalibrationProgress& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::string error;
+  if (!o.IsValid(&error)) ThrowInput("calibration: " + error);
+  if (measured_in.empty()) ThrowInput("calibration: no measured curve");
+  std::vector<ForceCurve> measured;
+  for (const ForceCurve& c : measured_in) {
+    ValidateCurve(c);
+    ForceCurve t = ApplyTrigger(c, o.compression.trigger_force);
+    const Peak pk = FindPeak(t);
+    if (!(pk.force_N > 0.0)) ThrowInput("calibration: curve '" + c.name + "' has no positive peak");
+    if (t.time_s.size() < 5) ThrowInput("calibration: curve '" + c.name + "' has fewer than 5 points after the trigger");
+    measured.push_back(std::move(t));
+  }
+  const int n = static_cast<int>(o.fit.size());
+  Eigen::VectorXd lo(n), hi(n);
+  for (int k = 0; k < n; ++k) {
+    const BondParam p = o.fit[k];
+    const ParamBounds bd = o.bounds.empty() ? DefaultBounds(p) : o.bounds[static_cast<int>(p)];
+    lo[k] = std::log(bd.lower / Get(o.start, p));
+    hi[k] = std::log(bd.upper / Get(o.start, p));
+  }
+  CurveObjective obj(o, measured, block);
+  CalibrationSummary s;
+  s.measured = obj.measured();
+
+  // Starts: the given start, or the best Latin-hypercube samples.
+  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
+  Eigen::VectorXd r0;
+  if (!obj.Residuals(starts[0], &r0) && o.global_samples == 0)
+    ThrowSimulation("calibration: the simulation at the start point failed: " +
+                    (obj.failure_notes().empty() ? std::string("?") : obj.failure_notes().back()));
+  s.initial_cost = r0.size() ? Cost(r0) : 0.0;
+  if (o.global_samples > 0) {
+    auto pts = LatinHypercube(o.global_samples, lo, hi, o.seed);
+    pts.push_back(Eigen::VectorXd::Zero(n));
+    if (progress) progress("global stage: " + std::to_string(pts.size()) + " samples");
+    std::vector<Eigen::VectorXd> rs;
+    const auto ok = obj.Batch(pts, &rs);
+    std::vector<std::pair<double, int>> ranked;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (ok[i]) ranked.emplace_back(Cost(rs[i]), static_cast<int>(i));
+    std::sort(ranked.begin(), ranked.end());
+    starts.clear();
+    for (int i = 0; i < std::min<int>(o.global_refine, ranked.size()); ++i)
+      starts.push_back(pts[ranked[i].second]);
+    if (starts.empty()) ThrowSimulation("calibration: every global-stage simulation failed");
+  }
+
+  Eigen::VectorXd best;
+  double best_cost = 1e300;
+  ceres::Solver::Summary best_summary;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    Eigen::VectorXd theta = starts[k];
+    ceres::Problem problem;
+    problem.AddResidualBlock(new DemCost(&obj, hi, o.fd_step), nullptr, theta.data());
+    for (int q = 0; q < n; ++q) {
+      problem.SetParameterLowerBound(theta.data(), q, lo[q]);
+      problem.SetParameterUpperBound(theta.data(), q, hi[q]);
+    }
+    ceres::Solver::Options so;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = o.max_iterations;
+    so.function_tolerance = 1e-7;
+    so.parameter_tolerance = 1e-4;
+    so.num_threads = 1;
+    ProgressCallback cb(progress, obj, static_cast<int>(k));
+    so.callbacks.push_back(&cb);
+    ceres::Solver::Summary sum;
+    ceres::Solve(so, &problem, &sum);
+    s.iterations += static_cast<int>(sum.iterations.size());
+    if (sum.final_cost < best_cost) {
+      best_cost = sum.final_cost;
+      best = theta;
+      best_summary = sum;
+    }
+  }
+  s.final_cost = best_cost;
+  s.termination = best_summary.message;
+  s.fitted = obj.ToParameters(best);
+  const int m = obj.num_residuals();
+  s.rms_relative_residual = std::sqrt(2.0 * best_cost / m);
+
+  // Jacobian at the optimum (cached simulations), its SVD, and the covariance through Ceres.
+  DemCost cost(&obj, hi, o.fd_step);
+  Eigen::VectorXd res(m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(m, n);
+  const double* pp[] = {best.data()};
+  double* jj[] = {J.data()};
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, std::nan(""));
+  if (cost.Evaluate(pp, res.data(), jj)) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    s.singular_values = svd.singularValues();
+    const double smax = s.singular_values.size() ? s.singular_values[0] : 0.0;
+    s.jacobian_rank = 0;
+    for (int q = 0; q < s.singular_values.size(); ++q)
+      s.jacobian_rank += s.singular_values[q] > 1e-6 * smax ? 1 : 0;
+    s.condition_number = s.singular_values[n - 1] > 0 ? smax / s.singular_values[n - 1] : INFINITY;
+    ceres::Problem cp;
+    Eigen::VectorXd theta = best;
+    cp.AddResidualBlock(new DemCost(&obj, hi, o.fd_step), nullptr, theta.data());
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    co.min_reciprocal_condition_number = 1e-14;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks{{theta.data(), theta.data()}};
+    if (covariance.Compute(blocks, &cp)) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
+      covariance.GetCovarianceBlock(theta.data(), theta.data(), c.data());
+      // Ceres gives (J^T J)^-1; scale by the residual variance s^2 = 2 cost / (m - n).
+      cov = c * (m > n ? 2.0 * best_cost / (m - n) : 1.0);
+    } else {
+      s.notes.push_back("Ceres could not compute the covariance (singular Jacobian)");
+    }
+  } else {
+    s.notes.push_back("the Jacobian at the optimum could not be evaluated");
+  }
+  s.correlation = Eigen::MatrixXd::Zero(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      s.correlation(a, b) = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
+  for (int k = 0; k < n; ++k) {
+    FittedParameter fp;
+    fp.param = o.fit[k];
+    fp.start = Get(o.start, fp.param);
+    fp.value = Get(s.fitted, fp.param);
+    fp.lower = fp.start * std::exp(lo[k]);
+    fp.upper = fp.start * std::exp(hi[k]);
+    // theta = ln p: sd(p) ~ p sd(theta).
+    fp.relative_error = std::sqrt(std::max(0.0, cov(k, k)));
+    if (!std::isfinite(cov(k, k))) fp.relative_error = INFINITY;
+    fp.std_error = fp.value * fp.relative_error;
+    s.parameters.push_back(fp);
+  }
+  Identify(&s, cov);
+
+  if (o.profiles) {
+    std::vector<Eigen::VectorXd> pts;
+    for (int k = 0; k < n; ++k)
+      for (double d : o.profile_offsets) {
+        Eigen::VectorXd t = best;
+        t[k] += d;
+        pts.push_back(t);
+      }
+    if (progress) progress("cost profiles: " + std::to_string(pts.size()) + " evaluations");
+    std::vector<Eigen::VectorXd> rs;
+    const auto ok = obj.Batch(pts, &rs);
+    int q = 0;
+    for (int k = 0; k < n; ++k) {
+      FittedParameter& fp = s.parameters[k];
+      for (double d : o.profile_offsets) {
+        fp.profile_theta.push_back(d);
+        fp.profile_cost.push_back(ok[q] ? Cost(rs[q]) : std::nan(""));
+        ++q;
+      }
+      fp.profile_theta.push_back(0.0);
+      fp.profile_cost.push_back(best_cost);
+    }
+  }
+  s.simulated = obj.SimulatedCurves(best);
+  s.evaluations = obj.evaluations();
+  s.failed_evaluations = obj.failures();
+  for (const auto& note : obj.failure_notes()) s.notes.push_back("failed evaluation: " + note);
+  s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return s;
+}
+
+std::string CalibrationSummary::BriefReport() const {
+  std::ostringstream s;
+  s.precision(4);
+  s << "calibration: cost " << initial_cost << " -> " << final_cost << " (RMS residual "
+    << 100 * rms_relative_residual << " % of peak), " << iterations << " iterations, "
+    << evaluations << " simulations (" << failed_evaluations << " failed), " << wall_time << " s";
+  return s.str();
+}
+
+std::string CalibrationSummary::FullReport() const {
+  std::ostringstream s;
+  s.precision(4);
+  s << BriefReport() << "\n" << "termination: " << termination << "\n";
+  s << "parameter                      value        std.error   rel.err   determined\n";
+  for (const auto& p : parameters) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%-28s %11.4g %11.3g %8.1f %%   %s\n", Name(p.param), p.value,
+                  p.std_error, 100 * p.relative_error, p.determined ? "yes" : "NO");
+    s << line;
+  }
+  s << "Jacobian rank " << jacobian_rank << " of " << parameters.size() << ", condition number "
+    << condition_number << "\n";
+  s << "correlation:\n" << correlation << "\n";
+  for (const auto& n : notes) s << "note: " << n << "\n";
+  return s.str();
+}
+
+}  // namespace bpm

@@ -1,0 +1,132 @@
+// Determinism across thread counts: a scene large enough that the OpenMP loops run in parallel
+// (more than kParallelMin spheres; more pairs and bonds than that too), with contacts, bonds that
+// break, a plane, a moving mesh and neighbour-list rebuilds, gives bitwise identical state on 1, 2
+// and 3 threads.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
+#include "bond_model/scene.h"
+
+namespace bpm {
+namespace {
+
+constexpr double kR = 1.1005e-3;  // m
+constexpr int kNx = 8, kNy = 8, kNz = 10;  // 640 spheres
+
+struct Lcg {  // deterministic numbers in [-1, 1], independent of the standard library
+  std::uint64_t s;
+  double Next() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(s >> 11) / static_cast<double>(1ull << 53) * 2.0 - 1.0;
+  }
+};
+
+// A lattice of granules (spacing 2.1 R) in 2 x 2 x 2 bonded groups, falling at 1 m/s with random
+// velocities of +-0.5 m/s and spins, just above a floor plane.
+std::string SceneToml(int threads) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[simulation]\ndt = 2e-6\nduration = 1.0\nthreads = " << threads << "\n"
+    << "[[material]]\nname = \"urea\"\ndensity = 1320.0\nyoungs_modulus = 8.55e7\n"
+       "poisson_ratio = 0.25\n"
+    << "[[material]]\nname = \"pla\"\ndensity = 1240.0\nyoungs_modulus = 1.3e9\n"
+       "poisson_ratio = 0.43\n"
+    << "[[interaction]]\nmaterials = [\"urea\", \"urea\"]\nrestitution = 0.11\n"
+       "static_friction = 0.37\nrolling_friction = 0.16\n"
+    << "[[interaction]]\nmaterials = [\"urea\", \"pla\"]\nrestitution = 0.41\n"
+       "static_friction = 0.32\nrolling_friction = 0.18\nrolling_model = \"epsd\"\n"
+    << "[bonds]\nnormal_stiffness_per_area = 3e9\nshear_stiffness_per_area = 2e8\n"
+       "critical_normal_stress = 2e4\ncritical_shear_stress = 2e4\ndisk_scale = 1.0\n"
+       "contact_radius_scale = 1.1\n"
+    << "[[wall]]\nname = \"floor\"\ntype = \"plane\"\nmaterial = \"pla\"\n"
+       "point = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n";
+  Lcg rng{7};
+  const double sp = 2.1 * kR;
+  for (int k = 0; k < kNz; ++k)
+    for (int j = 0; j < kNy; ++j)
+      for (int i = 0; i < kNx; ++i) {
+        const int group = (k / 2) * 16 + (j / 2) * 4 + i / 2;
+        s << "[[particle]]\nmaterial = \"urea\"\nradius = " << kR << "\ngroup = " << group
+          << "\nposition = [" << (i + 0.5) * sp << ", " << (j + 0.5) * sp << ", "
+          << 1.1 * kR + k * sp << "]\nvelocity = [" << 0.5 * rng.Next() << ", "
+          << 0.5 * rng.Next() << ", " << -1.0 + 0.5 * rng.Next() << "]\n"
+          << "angular_velocity = [" << 200 * rng.Next() << ", " << 200 * rng.Next() << ", "
+          << 200 * rng.Next() << "]\n";
+      }
+  return s.str();
+}
+
+std::unique_ptr<Simulation> RunScene(int threads, int steps) {
+  const Scene scene = LoadSceneFromString(SceneToml(threads), "determinism.toml");
+  auto sim = BuildSimulation(scene);
+  // A side wall x = 0 made of two triangles, pushing into the pile at 0.2 m/s.
+  auto mesh = std::make_shared<TriMesh>();
+  const double a = 0.05;
+  mesh->vertices = {{0, -a, -a}, {0, a, -a}, {0, a, a}, {0, -a, a}};
+  mesh->triangles = {{0, 1, 2}, {0, 2, 3}};  // normal +x
+  Wall side;
+  side.name = "pusher";
+  side.type = WallType::kMesh;
+  side.material = 1;
+  side.mesh = mesh;
+  side.motion.velocity = Vec3(0.2, 0, 0);
+  sim->AddWall(side);
+  for (int k = 0; k < steps; ++k) sim->Step();
+  return sim;
+}
+
+template <class T>
+bool SameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Determinism, OneTwoAndThreeThreadsGiveBitwiseIdenticalState) {
+  const int steps = 400;
+  auto ref = RunScene(1, steps);
+  // The scene exercises what it should.
+  ASSERT_GT(ref->particles().size(), kParallelMin);
+  EXPECT_GT(static_cast<int>(ref->bonds().size()), 256);
+  EXPECT_GT(static_cast<int>(ref->neighbor_pairs()), 256);
+  EXPECT_GE(ref->neighbor_builds(), 3);
+  EXPECT_GT(ref->contact_count(), 0);
+  EXPECT_GT(ref->broken_bond_count(), 0);
+  EXPECT_GT(ref->wall_loads()[0].force.norm(), 0.0);
+  EXPECT_GT(ref->wall_loads()[1].force.norm(), 0.0);
+  for (int threads : {2, 3}) {
+    auto sim = RunScene(threads, steps);
+    EXPECT_EQ(omp_get_max_threads(), threads);
+    const Particles& p = sim->particles();
+    const Particles& q = ref->particles();
+    EXPECT_TRUE(SameBits(p.x, q.x)) << threads << " threads: positions differ";
+    EXPECT_TRUE(SameBits(p.v, q.v)) << threads << " threads: velocities differ";
+    EXPECT_TRUE(SameBits(p.w, q.w)) << threads << " threads: angular velocities differ";
+    EXPECT_TRUE(SameBits(p.f, q.f)) << threads << " threads: forces differ";
+    EXPECT_EQ(sim->neighbor_builds(), ref->neighbor_builds());
+    EXPECT_EQ(sim->contact_count(), ref->contact_count());
+    ASSERT_EQ(sim->breakage_log().size(), ref->breakage_log().size());
+    for (std::size_t k = 0; k < ref->breakage_log().size(); ++k) {
+      EXPECT_EQ(sim->breakage_log()[k].bond, ref->breakage_log()[k].bond);
+      EXPECT_EQ(sim->breakage_log()[k].time, ref->breakage_log()[k].time);
+    }
+    for (std::size_t b = 0; b < ref->bonds().size(); ++b) {
+      const BondState& x = sim->bonds()[b];
+      const BondState& y = ref->bonds()[b];
+      EXPECT_TRUE(x.normal_force == y.normal_force && x.shear_force == y.shear_force &&
+                  x.bending_moment == y.bending_moment && x.twist_moment == y.twist_moment)
+          << "bond " << b;
+    }
+    for (std::size_t w = 0; w < ref->wall_loads().size(); ++w) {
+      EXPECT_EQ(sim->wall_loads()[w].force, ref->wall_loads()[w].force);
+      EXPECT_EQ(sim->wall_loads()[w].torque, ref->wall_loads()[w].torque);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bpm
