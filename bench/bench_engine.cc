@@ -6,7 +6,7 @@
 //
 //   bench_engine pour    [--steps N] [--threads T] [--peers DIR] [--positions FILE] [--mur X]
 //   bench_engine settled [--steps N] [--threads T] [--peers DIR] [--positions FILE] [--mur X]
-//   bench_engine block   [--steps N] [--threads T]
+//   bench_engine block   [--steps N] [--threads T] [--block-file BLOCK.h5]
 //   bench_engine scaling [--threads T] [--scale-steps N1,N2,N3] [--sizes 1000,10000,100000]
 //
 // Cases (SI units; the paper's urea granule, physics identical to
@@ -16,7 +16,8 @@
 //   settled the same 5000 spheres settled by LIGGGHTS (settled5000_positions.txt), from rest:
 //           contact-bound, about 20 000 contacts.
 //   block   182 bonded spheres (7 x 13 x 2 simple-cubic lattice in contact, Table 1 bonds) resting
-//           on a plane under gravity. No peer runs it (Debian's LIGGGHTS has no parallel bond).
+//           on a plane under gravity; --block-file takes a block saved by `bpmcal block` (its
+//           positions and bonds) instead. No peer runs it (Debian's LIGGGHTS has no parallel bond).
 //   scaling jittered-lattice pours of N = 1e3, 1e4, 1e5 spheres with random initial velocities
 //           (so that lists are rebuilt), same lattice aspect as the pour; prints ns per
 //           particle-step to show the cost is O(N).
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include "bond_model/simulation.h"
+#include "calibration/block.h"
 
 namespace {
 
@@ -64,6 +66,7 @@ struct Options {
   int threads = 1;
   std::string peers;            // folder with init/settled positions
   std::string positions;        // overrides the case's positions file
+  std::string block_file;       // block: a block saved by `bpmcal block` instead of the lattice
   double mur = kRollingFriction;
   std::vector<long long> sizes = {1000, 10000, 100000};
   std::vector<long long> scale_steps = {8000, 3000, 1500};
@@ -73,7 +76,7 @@ struct Options {
   std::fprintf(stderr,
                "bench_engine: %s\n"
                "usage: bench_engine pour|settled|block|scaling [--steps N] [--threads T]\n"
-               "       [--peers DIR] [--positions FILE] [--mur X] [--sizes a,b,c]"
+               "       [--peers DIR] [--positions FILE] [--mur X] [--block-file B.h5] [--sizes a,b,c]"
                " [--scale-steps a,b,c]\n",
                why.c_str());
   std::exit(2);
@@ -105,6 +108,7 @@ Options ParseArgs(int argc, char** argv) {
       else if (a == "--peers") o.peers = value();
       else if (a == "--positions") o.positions = value();
       else if (a == "--mur") o.mur = std::stod(value());
+      else if (a == "--block-file") o.block_file = value();
       else if (a == "--sizes") o.sizes = ParseList(value());
       else if (a == "--scale-steps") o.scale_steps = ParseList(value());
       else Usage("unknown option " + a);
@@ -263,18 +267,32 @@ void RunBlock(const Options& o) {
   so.bonds.disk_scale = 0.0;
   so.bonds.contact_radius_scale = 1.01;  // lattice neighbours touch exactly: find them robustly
   bpm::Simulation sim(UreaTable(o.mur), so);
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 13; ++j)
-      for (int i = 0; i < 7; ++i) {
-        bpm::ParticleSpec s;
-        s.radius = kRadius;
-        s.group = 0;
-        s.position = Vec3(kRadius + i * kDiameter, kRadius + j * kDiameter,
-                          kRadius + 1e-5 + k * kDiameter);
-        sim.AddParticle(s);
-      }
+  int bonds = 0;
+  if (!o.block_file.empty()) {
+    const bpm::Block block = bpm::LoadBlock(o.block_file);
+    for (int i = 0; i < block.size(); ++i) {
+      bpm::ParticleSpec s;
+      s.radius = block.radii[i];
+      s.group = 0;
+      s.position = block.positions[i] + Vec3(0, 0, 1e-5);  // lowest sphere just above the plane
+      sim.AddParticle(s);
+    }
+    for (const auto& b : block.bonds) sim.AddBond(b[0], b[1]);
+    bonds = static_cast<int>(block.bonds.size());
+  } else {
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 13; ++j)
+        for (int i = 0; i < 7; ++i) {
+          bpm::ParticleSpec s;
+          s.radius = kRadius;
+          s.group = 0;
+          s.position = Vec3(kRadius + i * kDiameter, kRadius + j * kDiameter,
+                            kRadius + 1e-5 + k * kDiameter);
+          sim.AddParticle(s);
+        }
+  }
   sim.AddWall(Plane("floor", Vec3(0, 0, 0), Vec3(0, 0, 1)));
-  const int bonds = sim.FormBonds();
+  if (o.block_file.empty()) bonds = sim.FormBonds();
   std::printf("block: %d spheres, %d bonds; %s\n", sim.particles().size(), bonds,
               sim.TimeStepLimits().Report(so.dt).c_str());
   TimeRun("block", &sim, o.steps > 0 ? o.steps : 20000, o.threads);

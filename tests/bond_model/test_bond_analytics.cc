@@ -111,6 +111,7 @@ Imposed ImposeOneStep(const Vec3& dx_j, const Vec3& dphi_i, const Vec3& dphi_j) 
   Imposed r;
   r.bond.disk_radius = kRb;
   r.bond.axis = Vec3::UnitX();
+  r.bond.length = kL;  // the centre distance of the previous step
   BondInput in{Vec3::Zero(), Vec3(kL, 0, 0) + dx_j, Vec3::Zero(), dx_j / dt, dphi_i / dt,
                dphi_j / dt, kR, kR, dt};
   r.out = UpdateBond(PaperBond(), in, &r.bond);

@@ -67,8 +67,10 @@ TEST(TimeStepLimits, PaperGranuleRayleighTimeAndBondLimit) {
   EXPECT_NEAR(r.bond, 0.2 * std::min({t_n, t_b, t_t, t_s}), 1e-12 * r.bond);
   EXPECT_LE(r.bond, 0.2 * t_n);
   EXPECT_NEAR(t_b, 6.2e-6, 0.1e-6);
-  // Recommended: min(0.2 T_R, T_H/10, bond limit).
-  EXPECT_DOUBLE_EQ(r.recommended, std::min({0.2 * r.rayleigh, r.hertz / 10, r.bond}));
+  // Recommended: min(0.2 T_R, T_H/10, min spring time): Verlet is stable below twice the
+  // spring time, so the paper's 2e-6 s is recommended-safe while it exceeds 0.2 x 6.2e-6 s.
+  EXPECT_DOUBLE_EQ(r.recommended, std::min({0.2 * r.rayleigh, r.hertz / 10, r.bond / 0.2}));
+  EXPECT_GE(r.recommended, 2e-6);
   // Hertz contact time of two granules at 1 m/s: 2.87 (m*^2 / (R* E*^2 v))^(1/5).
   const double e_star = kE / (2 * (1 - kNu * kNu));
   const double t_h = 2.87 * std::pow(0.25 * Mass() * Mass() / (0.5 * kR * e_star * e_star), 0.2);

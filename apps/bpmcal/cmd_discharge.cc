@@ -1,0 +1,91 @@
+// bpmcal discharge: drop fertilizer blocks into the spiral grooved-wheel discharger, turn the
+// wheel, lay the granules on the moving ground and write the run folder with metrics.json
+// (docs/discharge.md). Options may also come from a TOML/INI file given with --config (CLI11
+// config format: one `key = value` per long option name).
+#include <cstdio>
+#include <iostream>
+
+#include "command.h"
+#include "discharge/discharge_run.h"
+#include "progress.h"
+
+namespace {
+
+struct DischargeArgs {
+  std::string bonds, block, section = "scoop", out;
+  double speed = 21.0, angle = 70.0, duration = 10.0, dt = 2e-6, ground_speed = 0.75;
+  double zone_length = 0.2, zone_start = 0.0, drop_speed = 0.6, output_interval = 0.05;
+  int blocks = 20, threads = 0, zones = 10, loose = 0;
+  unsigned long long seed = 1;
+  bool no_frames = false;
+};
+
+void RunDischargeCommand(const DischargeArgs& a) {
+  bpm::DischargeOptions o;
+  o.bonds = bpm::ReadBondTable(a.bonds);
+  o.block_file = a.block;
+  o.section = bpm::ParseGrooveSection(a.section);
+  o.speed_rpm = a.speed;
+  o.rise_angle_deg = a.angle;
+  o.duration = a.duration;
+  o.dt = a.dt;
+  o.ground_speed = a.ground_speed;
+  o.blocks = a.blocks;
+  o.threads = a.threads;
+  o.zones = {a.zones, a.zone_length, a.zone_start};
+  o.block_drop_speed = a.drop_speed;
+  o.loose_granules = a.loose;
+  o.output_interval = a.output_interval;
+  o.seed = a.seed;
+  o.out_dir = a.out;
+  o.write_frames = !a.no_frames;
+  o.command_line = {bpmcal::CommandLine()};
+  std::string why;
+  if (!o.IsValid(&why)) bpm::ThrowInput("discharge: " + why);
+  bpmcal::Progress progress("discharge");
+  const bpm::DischargeSummary s = bpm::RunDischarge(o, [&](const bpm::DischargeProgress& p) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "t = %.3f of %.3f s, %.0f steps/s, %d landed, %d bonds broken",
+                  p.time, p.duration, p.steps_per_second, p.landed, p.broken_bonds);
+    progress.Update(p.time / p.duration, msg);
+  });
+  progress.Done();
+  std::cout << s.BriefReport() << "discharge: written " << a.out << "/metrics.json\n";
+}
+
+void AddDischargeCommand(CLI::App& app) {
+  auto a = std::make_shared<DischargeArgs>();
+  auto* sub = app.add_subcommand(
+      "discharge", "Simulate the spiral grooved-wheel discharger with bonded fertilizer blocks");
+  sub->set_config("--config", "", "TOML/INI file with any of these options");
+  sub->add_option("--bonds", a->bonds, "TOML file with a [bonds] table (calibrated.toml)")
+      ->required()->check(CLI::ExistingFile);
+  sub->add_option("--block", a->block, "Block HDF5 (bpmcal block)")->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--speed", a->speed, "Wheel speed, r/min")->capture_default_str();
+  sub->add_option("--section", a->section, "Groove section: arc, scoop, trapezoid")
+      ->capture_default_str();
+  sub->add_option("--angle", a->angle, "Spiral rise angle, deg")->capture_default_str();
+  sub->add_option("--duration", a->duration, "Simulated time, s")->capture_default_str();
+  sub->add_option("--dt", a->dt, "Time step, s")->capture_default_str();
+  sub->add_option("--blocks", a->blocks, "Number of blocks")->capture_default_str();
+  sub->add_option("--threads", a->threads, "OpenMP threads (0: default)")->capture_default_str();
+  sub->add_option("--seed", a->seed, "Seed of the block rotations")->capture_default_str();
+  sub->add_option("--ground-speed", a->ground_speed, "Ground speed, m/s")->capture_default_str();
+  sub->add_option("--zones", a->zones, "Number of statistics zones")->capture_default_str();
+  sub->add_option("--zone-length", a->zone_length, "Zone length, m")->capture_default_str();
+  sub->add_option("--zone-start", a->zone_start, "Ground coordinate of zone 1, m")
+      ->capture_default_str();
+  sub->add_option("--drop-speed", a->drop_speed, "Initial block speed down, m/s")
+      ->capture_default_str();
+  sub->add_option("--loose-granules", a->loose, "Extra unbonded granules")->capture_default_str();
+  sub->add_option("--output-interval", a->output_interval, "Frame/sample interval, s")
+      ->capture_default_str();
+  sub->add_flag("--no-frames", a->no_frames, "Skip run.h5/run.xdmf");
+  sub->add_option("--out", a->out, "Run folder")->required();
+  sub->callback([a] { RunDischargeCommand(*a); });
+}
+
+}  // namespace
+
+BPMCAL_REGISTER_COMMAND(50, AddDischargeCommand);

@@ -1,0 +1,242 @@
+// RunDischarge: the step loop of a discharge run, the ground bookkeeping and the run folder.
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "bond_model/atomic_file.h"
+#include "bond_model/error.h"
+#include "bond_model/manifest.h"
+#include "bond_model/run_output.h"
+#include "bond_model/svg_plot.h"
+#include "discharge/discharge_run.h"
+
+namespace bpm {
+namespace {
+
+double Finite(double v) { return std::isfinite(v) ? v : -1.0; }
+
+// Sorts every active sphere that reached the ground or left the domain: landings are recorded
+// and laid on the ground (deactivated); strays are removed and counted.
+void TrackGround(const DischargeOptions& o, const DischargeScene& sc, Simulation& sim,
+                 std::vector<std::uint8_t>* state, DischargeSummary* s) {
+  const Particles& p = sim.particles();
+  const double t = sim.time();
+  for (int i = 0; i < p.size(); ++i) {
+    if (!p.active[i]) continue;
+    const Vec3& x = p.x[i];
+    const bool stray = x.z() < sc.ground_z || std::abs(x.x()) > 0.5 * o.discharger.ground_width ||
+                       x.y() > 0.5 || x.y() < sc.outlet_y - o.discharger.ground_length ||
+                       x.z() > 1.0 || !x.allFinite();
+    if (stray) {
+      (*state)[i] = 2;
+      s->removed_mass += p.mass[i];
+      sim.Deactivate(i);
+    } else if (x.z() - p.radius[i] <= sc.ground_z + 0.02 * p.radius[i]) {
+      (*state)[i] = 1;
+      const double coord = o.ground_speed * t - (sc.outlet_y - x.y());
+      s->landings.push_back({t, coord, p.mass[i]});
+      s->landed_mass += p.mass[i];
+      sim.Deactivate(i);
+    }
+  }
+}
+
+DischargeCensus Census(const DischargeScene& sc, const std::vector<std::uint8_t>& state) {
+  DischargeCensus c;
+  const Particles& p = sc.sim->particles();
+  for (int i = 0; i < p.size(); ++i) {
+    if (state[i] == 1) ++c.landed;
+    else if (state[i] == 2) ++c.removed;
+    else if (p.x[i].z() >= sc.outlet_z) ++c.in_discharger;
+    else ++c.falling;
+  }
+  return c;
+}
+
+void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s) {
+  const auto& dir = o.out_dir;
+  WriteTextAtomically(dir / "metrics.json", s.ToJson().dump(2) + "\n");
+  std::ostringstream flow, broken, zones, land;
+  flow << "time_s,landed_mass_kg,mass_flow_kg_per_s,wheel_torque_nm\n";
+  broken << "time_s,broken_bonds\n";
+  std::vector<double> t, q;
+  for (const DischargeSample& x : s.samples) {
+    flow << x.time << ',' << x.landed_mass << ',' << x.mass_flow << ',' << x.wheel_torque << '\n';
+    broken << x.time << ',' << x.broken_bonds << '\n';
+    t.push_back(x.time);
+    q.push_back(1e3 * x.mass_flow);
+  }
+  zones << "zone,start_m,end_m,mass_kg\n";
+  std::vector<std::string> names;
+  std::vector<double> grams;
+  for (std::size_t k = 0; k < s.zone_masses.size(); ++k) {
+    const double a = o.zones.start + k * o.zones.length;
+    zones << k + 1 << ',' << a << ',' << a + o.zones.length << ',' << s.zone_masses[k] << '\n';
+    names.push_back(std::to_string(k + 1));
+    grams.push_back(1e3 * s.zone_masses[k]);
+  }
+  land << "time_s,ground_coordinate_m,mass_kg\n";
+  for (const GroundLanding& g : s.landings) land << g.time << ',' << g.coordinate << ',' << g.mass << '\n';
+  WriteTextAtomically(dir / "mass_flow.csv", flow.str());
+  WriteTextAtomically(dir / "broken_bonds.csv", broken.str());
+  WriteTextAtomically(dir / "zone_masses.csv", zones.str());
+  WriteTextAtomically(dir / "landings.csv", land.str());
+  plot::Figure f("Mass flow onto the ground", "Time (s)", "Mass flow (g/s)");
+  f.AddLine("simulation", t, q);
+  f.Save(dir / "mass_flow.svg");
+  plot::Figure z("Mass per statistics zone", "Zone", "Mass (g)");
+  z.AddBars("simulation", names, grams);
+  z.Save(dir / "zone_masses.svg");
+}
+
+}  // namespace
+
+nlohmann::json DischargeSummary::ToJson() const {
+  return {{"cv_percent", Finite(cv_percent)},
+          {"cv_defined", std::isfinite(cv_percent)},
+          {"y1_cv_percent", Finite(cv_percent)},
+          {"y2_broken_bond_fraction", broken_bond_fraction},
+          {"broken_bond_fraction", broken_bond_fraction},
+          {"freed_mass_fraction", freed_mass_fraction},
+          {"eq9_literal_unfreed_fraction", 1.0 - freed_mass_fraction},
+          {"bonds_formed", bonds_formed},
+          {"bonds_broken", bonds_broken},
+          {"spheres", spheres},
+          {"block_mass_kg", block_mass},
+          {"discharged_mass_kg", landed_mass},
+          {"removed_mass_kg", removed_mass},
+          {"zone_masses_kg", zone_masses},
+          {"revolutions", revolutions},
+          {"mass_per_revolution_kg", mass_per_revolution},
+          {"eq3_mass_per_revolution_kg", eq3_mass_per_revolution},
+          {"mean_wheel_torque_nm", mean_wheel_torque},
+          {"census", {{"in_discharger", census.in_discharger}, {"falling", census.falling},
+                      {"landed", census.landed}, {"removed", census.removed}}},
+          {"steps", steps},
+          {"wall_seconds", wall_seconds}};
+}
+
+std::string DischargeSummary::BriefReport() const {
+  std::ostringstream s;
+  s << "discharge: " << spheres << " spheres, " << bonds_formed << " bonds; landed "
+    << 1e3 * landed_mass << " g of " << 1e3 * block_mass << " g; CV " << cv_percent
+    << " %; broken bonds " << 100.0 * broken_bond_fraction << " %; freed mass "
+    << 100.0 * freed_mass_fraction << " %; " << 1e3 * mass_per_revolution
+    << " g/rev (Eq. 3: " << 1e3 * eq3_mass_per_revolution << " g/rev); torque "
+    << mean_wheel_torque << " N m; " << steps << " steps in " << wall_seconds << " s\n";
+  return s.str();
+}
+
+DischargeSummary RunDischarge(const DischargeOptions& o,
+                              const std::function<void(const DischargeProgress&)>& progress) {
+  std::string why;
+  if (!o.IsValid(&why)) ThrowInput("discharge: " + why);
+  const auto start = std::chrono::steady_clock::now();
+  const DischargeBlock block = ReadDischargeBlock(o.block_file);
+  DischargeScene sc = BuildDischargeScene(o, block);
+  Simulation& sim = *sc.sim;
+  DischargeSummary s;
+  s.spheres = sim.particles().size();
+  s.bonds_formed = static_cast<int>(sim.bonds().size());
+
+  std::unique_ptr<RunWriter> writer;
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    if (o.write_frames) {
+      RunWriterOptions wo;
+      wo.out_dir = o.out_dir;
+      wo.output_interval = o.output_interval;
+      wo.particles_csv = false;
+      writer = std::make_unique<RunWriter>(wo);
+      Manifest m;
+      m.command_line = o.command_line;
+      m.AddInput(o.block_file);
+      m.seed = o.seed;
+      m.threads = o.threads;
+      m.dt = o.dt;
+      m.parameters = {{"speed_rpm", o.speed_rpm}, {"section", ToString(o.section)},
+                      {"rise_angle_deg", o.rise_angle_deg}, {"blocks", o.blocks},
+                      {"duration_s", o.duration}, {"ground_speed_m_per_s", o.ground_speed},
+                      {"zones", o.zones.count}, {"zone_length_m", o.zones.length},
+                      {"zone_start_m", o.zones.start}, {"block_drop_speed_m_per_s", o.block_drop_speed},
+                      {"loose_granules", o.loose_granules}};
+      writer->Begin(sim, m);
+    }
+  }
+
+  std::vector<std::uint8_t> state(s.spheres, 0);
+  const Vec3 axis = sc.discharger.wheel_axis.normalized();
+  double torque_sum = 0.0, interval_torque = 0.0, last_landed = 0.0, last_t = 0.0;
+  long long interval_steps = 0;
+  double next_sample = o.output_interval;
+  auto last_report = start;
+  const long long total_steps = static_cast<long long>(std::ceil(o.duration / o.dt - 0.5));
+  while (sim.step_count() < total_steps) {
+    sim.Step();
+    TrackGround(o, sc, sim, &state, &s);
+    const double tq = sim.wall_loads()[sc.wheel_wall].torque.dot(axis);
+    torque_sum += tq;
+    interval_torque += tq;
+    ++interval_steps;
+    if (writer) writer->MaybeWrite(sim);
+    const double t = sim.time();
+    if (t >= next_sample - 0.5 * o.dt || sim.step_count() == total_steps) {
+      s.samples.push_back({t, s.landed_mass, (s.landed_mass - last_landed) / (t - last_t),
+                           static_cast<int>(sim.breakage_log().size()),
+                           interval_torque / interval_steps});
+      last_landed = s.landed_mass;
+      last_t = t;
+      interval_torque = 0.0;
+      interval_steps = 0;
+      next_sample += o.output_interval;
+    }
+    if (progress && (sim.step_count() & 1023) == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_report).count() >= 1.0) {
+        last_report = now;
+        const double el = std::chrono::duration<double>(now - start).count();
+        const double sps = sim.step_count() / std::max(el, 1e-9);
+        progress({t, o.duration, sps, (total_steps - sim.step_count()) / std::max(sps, 1e-9),
+                  static_cast<int>(s.landings.size()),
+                  static_cast<int>(sim.breakage_log().size())});
+      }
+    }
+  }
+
+  // Metrics.
+  const Particles& p = sim.particles();
+  std::vector<double> masses(p.mass.begin(), p.mass.end());
+  std::vector<std::array<int, 2>> pairs;
+  std::vector<bool> broken;
+  for (const BondState& b : sim.bonds()) {
+    pairs.push_back({b.i, b.j});
+    broken.push_back(b.broken);
+  }
+  for (double m : masses) s.block_mass += m;
+  s.steps = sim.step_count();
+  s.bonds_broken = static_cast<int>(sim.breakage_log().size());
+  s.broken_bond_fraction = BrokenBondFraction(s.bonds_broken, s.bonds_formed);
+  s.freed_mass_fraction = FreedMassFraction(masses, pairs, broken);
+  s.zone_masses = ZoneMasses(s.landings, o.zones);
+  s.cv_percent = UniformityCvPercent(s.zone_masses);
+  s.revolutions = std::abs(o.speed_rpm) / 60.0 * sim.time();
+  s.mass_per_revolution = s.revolutions > 0.0 ? s.landed_mass / s.revolutions : 0.0;
+  const WheelFigures& wf = sc.discharger.wheel_figures;
+  Eq3Inputs eq3;
+  eq3.outer_diameter = wf.outer_diameter;
+  eq3.length = wf.length;
+  eq3.groove_area = wf.groove_area;
+  eq3.pitch = wf.circumferential_pitch;
+  eq3.driving = o.discharger.brush_gap;
+  s.eq3_mass_per_revolution = Eq3MassPerRevolution(eq3);
+  s.mean_wheel_torque = s.steps > 0 ? torque_sum / s.steps : 0.0;
+  s.census = Census(sc, state);
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (writer) writer->Finish(sim, {{"discharge", s.ToJson()}});
+  if (!o.out_dir.empty()) WriteOutputs(o, s);
+  return s;
+}
+
+}  // namespace bpm
