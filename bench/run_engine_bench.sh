@@ -5,7 +5,7 @@
 #
 #   bench/run_engine_bench.sh [-b BUILD_DIR] [-r REPEATS] [--pour-steps N] [--settled-steps N]
 #                             [--block-steps N] [--no-scaling] [--no-mpi] [--no-passive]
-#                             [--raw FILE]
+#                             [--block-file BLOCK.h5] [--raw FILE]
 #
 # Needs: BUILD_DIR/bench/bench_engine (cmake --build BUILD_DIR --target bench_engine), python3,
 # and for the peer columns `liggghts` (Debian: apt-get install -y liggghts) and mpirun.
@@ -22,6 +22,7 @@ SCALING=1
 MPI=1
 PASSIVE=1
 RAW=""
+BLOCK_ARGS=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -b) BUILD=$(cd "$2" && pwd); shift 2 ;;
@@ -33,6 +34,7 @@ while [[ $# -gt 0 ]]; do
     --no-mpi) MPI=0; shift ;;
     --no-passive) PASSIVE=0; shift ;;
     --raw) RAW=$2; shift 2 ;;
+    --block-file) BLOCK_ARGS=(--block-file "$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"); shift 2 ;;
     -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "run_engine_bench.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -121,10 +123,10 @@ for ((r = 1; r <= REPEATS; ++r)); do
   peer_case "$r" pour "$WORK/init_positions.txt" "$WORK/init_liggghts.data" "$POUR_STEPS"
   peer_case "$r" settled "$PEERS/settled5000_positions.txt" "$PEERS/settled5000_liggghts.data" \
     "$SETTLED_STEPS"
-  run_bpm "$r" block bpm1 -- block --steps "$BLOCK_STEPS" --threads 1
-  run_bpm "$r" block bpm2 -- block --steps "$BLOCK_STEPS" --threads 2
+  run_bpm "$r" block bpm1 -- block --steps "$BLOCK_STEPS" --threads 1 "${BLOCK_ARGS[@]}"
+  run_bpm "$r" block bpm2 -- block --steps "$BLOCK_STEPS" --threads 2 "${BLOCK_ARGS[@]}"
   [[ $PASSIVE == 1 ]] && run_bpm "$r" block bpm2p OMP_WAIT_POLICY=passive -- \
-    block --steps "$BLOCK_STEPS" --threads 2
+    block --steps "$BLOCK_STEPS" --threads 2 "${BLOCK_ARGS[@]}"
   if [[ $SCALING == 1 ]]; then
     "$BENCH" scaling --threads 1 | tee -a "$WORK/bench.log" | grep '^RESULT' | while read -r line; do
       n=$(sed -E 's/.* n=([0-9]+).*/\1/' <<<"$line")
@@ -155,11 +157,14 @@ def ratio(case, a, b, k=0):  # median over repeats of a/b measured in the same r
     A, B = fig.get((case, a), {}), fig.get((case, b), {})
     return med(A[r][k] / B[r][k] for r in A if r in B and A[r][k] and B[r][k])
 f = lambda x: "-" if x is None else f"{x:.3g}"
+def bound(case):
+    r = ratio(case, "bpm2p", "bpm1", 1)
+    return None if r is None else 2.0 * r
 print()
 print("particle-steps/s (wall, median of repeats); ratios are medians of same-repeat ratios")
 hdr = ["case", "LIG 1r", "bpm 1T", "bpm/LIG 1T", "bpm/LIG 1T cpu", "LIG 2r", "bpm 2T",
        "bpm/LIG 2", "LIG 2r yield", "bpm 2T passive", "bpm/LIG 2 passive",
-       "bpm 1->2T", "bpm 1->2T passive", "LIG 1->2r", "LIG 1->2r yield"]
+       "bpm 1->2T", "bpm 1->2T passive", "bpm 1->2T bound", "LIG 1->2r", "LIG 1->2r yield"]
 print("| " + " | ".join(hdr) + " |")
 print("|" + "---|" * len(hdr))
 for c in cases:
@@ -169,7 +174,10 @@ for c in cases:
         f(ratio(c, "bpm1", "lig1", 1)), f(wall(c, "lig2")), f(wall(c, "bpm2")),
         f(ratio(c, "bpm2", "lig2")), f(wall(c, "lig2p")), f(wall(c, "bpm2p")),
         f(ratio(c, "bpm2p", "lig2p")), f(ratio(c, "bpm2", "bpm1")), f(ratio(c, "bpm2p", "bpm1")),
-        f(ratio(c, "lig2", "lig1")), f(ratio(c, "lig2p", "lig1"))]) + " |")
+        f(bound(c)), f(ratio(c, "lig2", "lig1")), f(ratio(c, "lig2p", "lig1"))]) + " |")
+print()
+print("bpm 1->2T bound = 2 x CPU(1T) / CPU(2T passive): the speed-up an idle second core would give")
+print("(parallel efficiency from CPU time, which a loaded machine does not distort as much as wall time)")
 sc = [c for c in cases if c.startswith("scale")]
 if sc:
     sc.sort(key=lambda c: int(c[5:]))

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "bond_model/error.h"
 #include "command.h"
 #include "discharge/discharge_run.h"
 #include "progress.h"

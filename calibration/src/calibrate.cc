@@ -254,6 +254,10 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
     so.function_tolerance = 1e-7;
     so.parameter_tolerance = 1e-4;
     so.num_threads = 1;
+    // With bounds, Ceres would run a projected line search whose every probe needs a full
+    // finite-difference Jacobian (n + 1 simulations); projecting the step onto the bounds is
+    // enough here and keeps a rejected step at one simulation.
+    so.max_num_line_search_step_size_iterations = 0;
     ProgressCallback cb(progress, obj, static_cast<int>(k));
     so.callbacks.push_back(&cb);
     ceres::Solver::Summary sum;
