@@ -116,7 +116,18 @@ peer_case() {  # repeat case positions datafile steps
   return 0
 }
 
+# The block: a block made by the CLI (`bpmcal block`, the paper's 182 granules) when the CLI is
+# built and no --block-file is given; else bench_engine's bonded lattice.
+if [[ ${#BLOCK_ARGS[@]} == 0 && -x "$BUILD/apps/bpmcal" ]]; then
+  [[ -f "$WORK/block182.h5" ]] ||
+    "$BUILD/apps/bpmcal" block --threads 1 --out "$WORK/block182.h5" > "$WORK/block.log" 2>&1
+  BLOCK_ARGS=(--block-file "$WORK/block182.h5")
+fi
+echo "block: ${BLOCK_ARGS[1]:-the 7 x 13 x 2 bonded lattice of bench_engine}"
+
 : > "$WORK/bench.log"
+echo "engine: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)$( \
+  [[ -n $(git -C "$ROOT" status --porcelain -- bond_model 2>/dev/null) ]] && echo ' + local changes in bond_model/'); $(date -u +%Y-%m-%dT%H:%MZ)"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); load: $(cut -d' ' -f1-3 /proc/loadavg)"
 for ((r = 1; r <= REPEATS; ++r)); do
   echo "repeat $r/$REPEATS"

@@ -149,6 +149,7 @@ void Identify(CalibrationSummary* s, const Eigen::MatrixXd& cov_theta) {
       }
     const bool weak = !(fp.relative_error <= 0.25);
     const bool tied = worst > 0.98;
+    // A NaN correlation means the parameter lies in the null space: the curve does not see it.
     fp.determined = !weak && !tied;
     if (fp.determined) continue;
     const BondParam p = fp.param;
@@ -162,6 +163,10 @@ void Identify(CalibrationSummary* s, const Eigen::MatrixXd& cov_theta) {
       why << "correlated with " << Name(q) << " (r = " << s->correlation(a, partner)
           << "): the elastic slope sees S_n R_B^2 (k = S_n pi R_B^2), not S_n and R_B apart";
       fp.suggestion = "fix disk_radius and fit normal_stiffness_per_area (or fit S_n R_B^2)";
+    } else if (std::isinf(fp.relative_error)) {
+      why << "the curve does not change with it at the optimum (a zero column of the Jacobian: "
+             "e.g. a strength so high that no bond fails by that criterion)";
+      fp.suggestion = std::string("fix ") + Name(p) + ", or start the fit nearer (global stage)";
     } else if (p == BondParam::kShearStiffness) {
       why << "uniaxial compression barely loads the bonds in shear (relative standard error "
           << fp.relative_error << ")";
@@ -273,7 +278,8 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   s.termination = best_summary.message;
   s.fitted = obj.ToParameters(best);
   const int m = obj.num_residuals();
-  s.rms_relative_residual = std::sqrt(2.0 * best_cost / m);
+  // Residuals are (F_sim - F_meas) / (F_peak sqrt(n)): 2 cost is the mean squared relative error.
+  s.rms_relative_residual = std::sqrt(2.0 * best_cost / static_cast<double>(obj.measured().size()));
 
   // Jacobian at the optimum (cached simulations), its SVD, and the covariance through Ceres.
   DemCost cost(&obj, hi, o.fd_step);
@@ -282,8 +288,12 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   const double* pp[] = {best.data()};
   double* jj[] = {J.data()};
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, std::nan(""));
+  std::vector<double> null_weight(n, 0.0);  // share of each parameter in the Jacobian's null space
   if (cost.Evaluate(pp, res.data(), jj)) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+    for (int q = 0; q < n; ++q)
+      if (svd.singularValues()[q] <= 1e-6 * svd.singularValues()[0])
+        for (int k = 0; k < n; ++k) null_weight[k] += svd.matrixV()(k, q) * svd.matrixV()(k, q);
     s.singular_values = svd.singularValues();
     const double smax = s.singular_values.size() ? s.singular_values[0] : 0.0;
     s.jacobian_rank = 0;
@@ -323,7 +333,7 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
     fp.upper = fp.start * std::exp(hi[k]);
     // theta = ln p: sd(p) ~ p sd(theta).
     fp.relative_error = std::sqrt(std::max(0.0, cov(k, k)));
-    if (!std::isfinite(cov(k, k))) fp.relative_error = INFINITY;
+    if (!std::isfinite(cov(k, k)) || null_weight[k] > 0.5) fp.relative_error = INFINITY;
     fp.std_error = fp.value * fp.relative_error;
     s.parameters.push_back(fp);
   }

@@ -24,7 +24,7 @@ TEST(UniformityCv, IsUndefinedForOneZoneOrNoMass) {
 TEST(ZoneMasses, BinsLandingsByGroundCoordinateAndDropsOutsiders) {
   const std::vector<GroundLanding> l = {
       {0.0, 0.05, 1.0}, {0.0, 0.19999, 2.0}, {0.0, 0.2, 3.0}, {0.0, 0.45, 4.0},
-      {0.0, -0.01, 10.0}, {0.0, 0.6, 20.0}};
+      {0.0, -0.01, 10.0}, {0.0, 0.65, 20.0}};
   const std::vector<double> m = ZoneMasses(l, {3, 0.2, 0.0});
   ASSERT_EQ(m.size(), 3u);
   EXPECT_DOUBLE_EQ(m[0], 3.0);
@@ -32,7 +32,7 @@ TEST(ZoneMasses, BinsLandingsByGroundCoordinateAndDropsOutsiders) {
   EXPECT_DOUBLE_EQ(m[2], 4.0);
   const std::vector<double> shifted = ZoneMasses(l, {2, 0.2, 0.1});
   EXPECT_DOUBLE_EQ(shifted[0], 5.0);  // 0.19999 and 0.2
-  EXPECT_DOUBLE_EQ(shifted[1], 4.0);  // 0.45
+  EXPECT_DOUBLE_EQ(shifted[1], 4.0);  // 0.45 (0.65 lies beyond zone 2)
 }
 
 TEST(BrokenFractions, BrokenBondsOverFormed) {
