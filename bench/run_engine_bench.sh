@@ -168,9 +168,12 @@ def ratio(case, a, b, k=0):  # median over repeats of a/b measured in the same r
     A, B = fig.get((case, a), {}), fig.get((case, b), {})
     return med(A[r][k] / B[r][k] for r in A if r in B and A[r][k] and B[r][k])
 f = lambda x: "-" if x is None else f"{x:.3g}"
+nof = {c: int(n) for _, c, _, n, *_ in rows}
 def bound(case):
+    # Only where the engine runs in parallel at all (Simulation::Parallel(): more than
+    # kParallelMin = 512 spheres); below that 1 and 2 threads run the same serial code.
     r = ratio(case, "bpm2p", "bpm1", 1)
-    return None if r is None else 2.0 * r
+    return None if r is None or nof.get(case, 0) <= 512 else 2.0 * r
 print()
 print("particle-steps/s (wall, median of repeats); ratios are medians of same-repeat ratios")
 hdr = ["case", "LIG 1r", "bpm 1T", "bpm/LIG 1T", "bpm/LIG 1T cpu", "LIG 2r", "bpm 2T",

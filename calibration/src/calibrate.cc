@@ -42,6 +42,7 @@ bool CalibrationOptions::IsValid(std::string* error) const {
   }
   if (start.disk_scale > 0.0) return fail("give the start disk radius in metres, not as a scale");
   if (grid_points < 5) return fail("grid_points must be >= 5");
+  if (!(post_peak_weight >= 0.0 && post_peak_weight <= 1.0)) return fail("post_peak_weight must be in [0, 1]");
   if (!(fd_step > 0.0 && fd_step < 1.0)) return fail("fd_step must be in (0, 1)");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (global_samples < 0 || global_refine < 1) return fail("global_samples >= 0, global_refine >= 1");

@@ -66,10 +66,13 @@ bool CurveObjective::Simulate(const Eigen::VectorXd& theta, Eigen::VectorXd* r,
     const double scale = peak_[c] * std::sqrt(static_cast<double>(m.time_s.size()));
     ForceCurve s;
     s.name = "simulated " + m.name;
+    const std::size_t peak_index =
+        std::max_element(m.force_N.begin(), m.force_N.end()) - m.force_N.begin();
     for (std::size_t q = 0; q < m.time_s.size(); ++q) {
       const double f = At(res.time_s, res.force_N, m.time_s[q]);
       if (!std::isfinite(f)) return false;
-      (*r)[k++] = (f - m.force_N[q]) / scale;
+      const double w = q <= peak_index ? 1.0 : options_.post_peak_weight;
+      (*r)[k++] = w * (f - m.force_N[q]) / scale;
       s.time_s.push_back(m.time_s[q]);
       s.force_N.push_back(f);
     }

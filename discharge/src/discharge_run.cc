@@ -136,6 +136,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   const auto start = std::chrono::steady_clock::now();
   const DischargeBlock block = ReadDischargeBlock(o.block_file);
   DischargeScene sc = BuildDischargeScene(o, block);
+  if (o.scene_hook) o.scene_hook(sc);
   Simulation& sim = *sc.sim;
   DischargeSummary s;
   s.spheres = sim.particles().size();

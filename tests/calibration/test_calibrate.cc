@@ -28,8 +28,9 @@ CompressionOptions FastCompression(double max_displacement) {
   return c;
 }
 
-ForceCurve TruthCurve(const BondParameters& truth, double max_displacement) {
+ForceCurve TruthCurve(const BondParameters& truth, double max_displacement, int* broken) {
   const CompressionResult r = RunCompression(ShippedBlock(), truth, FastCompression(max_displacement));
+  *broken = r.bonds_broken;
   ForceCurve c;
   c.name = "truth";
   c.time_s = r.time_s;
@@ -38,23 +39,31 @@ ForceCurve TruthCurve(const BondParameters& truth, double max_displacement) {
   return c;
 }
 
-TEST(Calibrate, RecoversNormalStiffnessFromAStartOffByTwo) {
+// The elastic part of the curve (0.3 mm: no bond fails there for S_n up to 2x Table 1) is a smooth function of
+// S_n, so Levenberg-Marquardt must find Table 1 again from a factor-2 start. (Past the first
+// failures the objective is rough: docs/calibration.md.)
+TEST(Calibrate, RecoversNormalStiffnessFromTheElasticPartStartingOffByTwoEitherWay) {
   const BondParameters truth = paper::Table1Bonds();
-  const ForceCurve curve = TruthCurve(truth, 1.0e-3);
-  CalibrationOptions o;
-  o.fit = {BondParam::kNormalStiffness};
-  o.start = truth;
-  o.start.normal_stiffness_per_area *= 2.0;
-  o.compression = FastCompression(1.0e-3);
-  o.grid_points = 30;
-  o.profiles = false;
-  o.max_iterations = 15;
-  const CalibrationSummary s = Calibrate(o, {curve}, ShippedBlock());
-  ASSERT_EQ(s.parameters.size(), 1u);
-  EXPECT_NEAR(s.parameters[0].value / truth.normal_stiffness_per_area, 1.0, 0.05) << s.FullReport();
-  EXPECT_LT(s.final_cost, 0.1 * s.initial_cost);
-  EXPECT_TRUE(s.parameters[0].determined) << s.FullReport();
-  EXPECT_GT(s.parameters[0].std_error, 0.0);
+  int broken = -1;
+  const ForceCurve curve = TruthCurve(truth, 0.3e-3, &broken);
+  ASSERT_EQ(broken, 0) << "the test's premise: no bond fails in the fitted part";
+  for (double factor : {2.0, 0.5}) {
+    SCOPED_TRACE(factor);
+    CalibrationOptions o;
+    o.fit = {BondParam::kNormalStiffness};
+    o.start = truth;
+    o.start.normal_stiffness_per_area *= factor;
+    o.compression = FastCompression(0.3e-3);
+    o.grid_points = 30;
+    o.profiles = false;
+    o.max_iterations = 15;
+    const CalibrationSummary s = Calibrate(o, {curve}, ShippedBlock());
+    ASSERT_EQ(s.parameters.size(), 1u);
+    EXPECT_NEAR(s.parameters[0].value / truth.normal_stiffness_per_area, 1.0, 0.05) << s.FullReport();
+    EXPECT_LT(s.final_cost, 0.01 * s.initial_cost);
+    EXPECT_TRUE(s.parameters[0].determined) << s.FullReport();
+    EXPECT_GT(s.parameters[0].std_error, 0.0);
+  }
 }
 
 TEST(CalibrationOptions, StartOutsideBoundsIsRejectedBeforeAnySimulation) {

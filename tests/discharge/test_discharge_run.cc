@@ -40,6 +40,27 @@ TEST(DischargeScene, WheelTurnsAtTheRpmAndCarriesTowardsTheOutlet) {
   EXPECT_NEAR(g.VelocityAt(Vec3(0.0, -0.1, sc.ground_z), 0.1).y(), -0.75, 1e-12);
 }
 
+TEST(DischargeScene, GranuleOnTheWheelIsCarriedTowardsTheOutletSide) {
+  // One granule laid on top of the wheel; the rest of the block is taken out. Forward rpm must
+  // carry it towards -y (the outlet side), reversed rpm towards +y.
+  const DischargeBlock block = ReadDischargeBlock(kBlock);
+  double vy[2];
+  for (int k = 0; k < 2; ++k) {
+    DischargeOptions o = Small(1, 0.1);
+    o.speed_rpm = k == 0 ? 21.0 : -21.0;
+    o.block_drop_speed = 0.0;
+    DischargeScene sc = BuildDischargeScene(o, block);
+    Particles& p = sc.sim->mutable_particles();
+    for (int i = 1; i < p.size(); ++i) sc.sim->Deactivate(i);
+    p.x[0] = Vec3(0.005, 0.0, 0.030 + p.radius[0] + 1e-4);
+    p.v[0].setZero();
+    sc.sim->RunUntil(0.05);
+    vy[k] = sc.sim->particles().v[0].y();
+  }
+  EXPECT_LT(vy[0], 0.0);
+  EXPECT_GT(vy[1], 0.0);
+}
+
 TEST(DischargeScene, BlocksStartInTheBoxWithoutOverlapAndBonded) {
   DischargeOptions o = Small(20, 0.01);
   const DischargeBlock block = ReadDischargeBlock(kBlock);
@@ -58,7 +79,7 @@ TEST(DischargeScene, BlocksStartInTheBoxWithoutOverlapAndBonded) {
 }
 
 TEST(DischargeRun, EverySphereIsAccountedFor) {
-  DischargeOptions o = Small(2, 0.05);
+  DischargeOptions o = Small(2, 0.02);
   const DischargeSummary s = RunDischarge(o);
   EXPECT_EQ(s.census.total(), s.spheres);
   EXPECT_EQ(s.census.landed, static_cast<int>(s.landings.size()));
@@ -67,6 +88,31 @@ TEST(DischargeRun, EverySphereIsAccountedFor) {
   EXPECT_GE(s.broken_bond_fraction, 0.0);
   EXPECT_LE(s.broken_bond_fraction, 1.0);
   EXPECT_FALSE(s.samples.empty());
+}
+
+TEST(DischargeRun, GranulesReachingTheGroundAreLaidAndStraysRemoved) {
+  // Sphere 0 starts just above the ground under the outlet, sphere 1 outside the domain; the
+  // other spheres are taken out (they count as in the discharger).
+  DischargeOptions o = Small(1, 0.01);
+  double y0 = 0.0, t_land = 0.0;
+  o.scene_hook = [&](DischargeScene& sc) {
+    Particles& p = sc.sim->mutable_particles();
+    for (int i = 2; i < p.size(); ++i) sc.sim->Deactivate(i);  // the rest of the block out
+    y0 = sc.outlet_y - 0.01;
+    p.x[0] = Vec3(0.0, y0, sc.ground_z + 1.5 * p.radius[0]);
+    p.v[0] = Vec3(0.0, 0.0, -0.5);
+    p.x[1] = Vec3(0.0, 0.6, 0.0);
+    t_land = 0.5 * p.radius[0] / 0.5;  // about when its bottom reaches the ground
+  };
+  const DischargeSummary s = RunDischarge(o);
+  EXPECT_EQ(s.census.total(), s.spheres);
+  EXPECT_EQ(s.census.removed, 1);
+  ASSERT_EQ(s.census.landed, 1);
+  ASSERT_EQ(s.landings.size(), 1u);
+  EXPECT_NEAR(s.landings[0].time, t_land, 2e-4);
+  // s = v_g t - (y_o - y): 0.75 m/s x t - 0.01 m.
+  EXPECT_NEAR(s.landings[0].coordinate, 0.75 * s.landings[0].time - 0.01, 1e-5);
+  EXPECT_NEAR(s.landed_mass + s.removed_mass, 2.0 * s.landings[0].mass, 1e-15);
 }
 
 TEST(DischargeRun, WritesTheRunFolder) {

@@ -5,8 +5,8 @@
 // Objective (the one place it is defined: calibration_objective.cc): for every measured curve,
 // the simulated force is interpolated on a uniform grid of `grid_points` times from the trigger
 // (t = 0) to the end of the measured curve; residual_k = (F_sim(t_k) - F_meas(t_k)) / (F_peak
-// sqrt(n)), so every curve weighs the same and the cost is half the mean squared error relative
-// to the peak. Parameters are fitted as theta = ln(p / p_start) with bounds. The same block is
+// sqrt(n)) times a weight (1 up to the measured peak, post_peak_weight after it: the post-peak
+// failure cascade is chaotic in the parameters), so every curve weighs the same. Parameters are fitted as theta = ln(p / p_start) with bounds. The same block is
 // used for every evaluation (common random numbers). Jacobians are forward differences with a
 // step `fd_step` in theta (5 % by default), far above the roughness that bond breakage gives the
 // curve at small steps (calibration report: "roughness").
@@ -31,7 +31,8 @@ struct CalibrationOptions {
   std::vector<ParamBounds> bounds;               // per kAllBondParams index; empty: defaults
   CompressionOptions compression;                // how each evaluation is simulated
   int grid_points = 60;                          // resampling grid per curve
-  double fd_step = 0.05;                         // forward-difference step in ln(p)
+  double post_peak_weight = 0.2;                 // weight of grid points after the measured peak
+  double fd_step = 0.1;                          // forward-difference step in ln(p) (bench slice)
   int max_iterations = 25;                       // Levenberg-Marquardt iterations
   int global_samples = 0;                        // > 0: Latin hypercube stage first
   int global_refine = 2;                         // best samples refined by LM

@@ -49,6 +49,8 @@ struct DischargeOptions {
   std::vector<std::string> command_line;               // echoed in the manifest
   WheelOptions wheel;     // geometry (section and angle above override its fields)
   DischargerOptions discharger;
+  // For tests and tools: called on the built scene before the first step (may move spheres).
+  std::function<void(struct DischargeScene&)> scene_hook;
 
   bool IsValid(std::string* error) const;
 };
