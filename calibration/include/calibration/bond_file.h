@@ -8,10 +8,10 @@
 #include <string>
 
 #include "bond_model/bond_law.h"
+#include "bond_model/bond_table.h"  // ReadBondFile
 
 namespace bpm {
 
-BondParameters ReadBondFile(const std::string& path);
 // Writes [bonds] plus an optional preformatted TOML tail (other tables), atomically.
 void WriteBondFile(const std::string& path, const BondParameters& b, const std::string& header_comment,
                    const std::string& extra_toml = "");
