@@ -1,16 +1,30 @@
 // bpmcal doe: design of experiments. `doe plan` writes a run table (Box-Behnken, full factorial,
 // central composite); `doe analyze` fits response surfaces, prints ANOVA tables and finds the
-// desirability optimum. `doe run` comes with the discharge simulation (discharge/doe_runner.h
-// holds the resumable batch runner it will use).
+// desirability optimum; `doe run` runs the discharge simulation once per plan row through the
+// resumable batch runner (discharge/doe_runner.h), spread over MPI ranks under mpirun.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
+
+#if defined(BPMCAL_HAVE_MPI)
+#include <mpi.h>
+#endif
 
 #include "bond_model/atomic_file.h"
 #include "bond_model/error.h"
 #include "command.h"
+#include "discharge/discharge_run.h"
 #include "discharge/doe_analysis.h"
 #include "discharge/doe_design.h"
 #include "discharge/doe_report.h"
+#include "discharge/doe_runner.h"
+#include "progress.h"
 
 namespace {
 
@@ -32,6 +46,336 @@ struct AnalyzeArgs {
   double alpha = 0.05;
   double coded_limit = 1.0;
 };
+
+struct RunArgs {
+  std::string plan, bonds, block, out;
+  double duration = 10.0;
+  int blocks = 20, threads = 0;
+  unsigned long long seed = 1;
+};
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// The factors of a plan table written by `doe plan` (or by hand in its layout): one per
+// NAME_coded column, with its natural-unit column NAME beside it. Numeric NAME columns give a
+// continuous factor whose low/high follow from the coded-natural pairs (natural = mid + half
+// coded); text columns give a categorical factor whose levels are equally spaced on [-1, 1]
+// (the fewest levels on whose grid every coded value lies) named by the table's labels.
+std::vector<bpm::doe::Factor> FactorsFromPlanTable(const bpm::doe::CsvTable& t) {
+  const std::string suffix = "_coded";
+  std::vector<bpm::doe::Factor> factors;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    const std::string& col = t.columns[c];
+    if (col.size() <= suffix.size() ||
+        col.compare(col.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      continue;
+    }
+    bpm::doe::Factor f;
+    f.name = col.substr(0, col.size() - suffix.size());
+    const int nat = t.ColumnIndex(f.name);
+    if (nat < 0) {
+      bpm::ThrowInputAt(t.file, t.header_line, f.name,
+                        "column '" + f.name + "' (natural units beside " + col + ") not found");
+    }
+    const std::vector<double> coded = t.NumberColumn(static_cast<int>(c));
+    bool numeric = true;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) numeric = numeric && t.IsNumber(r, nat);
+    if (numeric) {
+      const std::vector<double> natural = t.NumberColumn(nat);
+      std::size_t a = 0, b = 0;
+      for (std::size_t r = 0; r < coded.size(); ++r) {
+        if (coded[r] < coded[a]) a = r;
+        if (coded[r] > coded[b]) b = r;
+      }
+      if (coded.empty() || coded[b] - coded[a] < 1e-12) {
+        const double v = coded.empty() ? 0.0 : natural[a];
+        f.low = f.high = v;
+      } else {
+        const double half = (natural[b] - natural[a]) / (coded[b] - coded[a]);
+        const double mid = natural[a] - half * coded[a];
+        f.low = mid - half;
+        f.high = mid + half;
+      }
+    } else {
+      f.kind = bpm::doe::FactorKind::kCategorical;
+      int levels = 0;
+      for (int n = 2; n <= 20 && levels == 0; ++n) {
+        bool on_grid = true;
+        for (double x : coded) {
+          const double i = (x + 1.0) * (n - 1) / 2.0;
+          on_grid = on_grid && std::abs(i - std::round(i)) < 1e-9 && i > -0.5 && i < n - 0.5;
+        }
+        if (on_grid) levels = n;
+      }
+      if (levels == 0) {
+        bpm::ThrowInputAt(t.file, t.header_line, col,
+                          "coded values of a categorical factor must be equally spaced levels "
+                          "on [-1, 1]");
+      }
+      f.levels = levels;
+      f.labels.assign(levels, "");
+      for (std::size_t r = 0; r < coded.size(); ++r) {
+        const int i = static_cast<int>(std::lround((coded[r] + 1.0) * (levels - 1) / 2.0));
+        const std::string& label = t.rows[r][nat];
+        if (!f.labels[i].empty() && f.labels[i] != label) {
+          bpm::ThrowInputAt(t.file, t.lines[r], f.name,
+                            "level " + std::to_string(i + 1) + " is named both '" + f.labels[i] +
+                                "' and '" + label + "'");
+        }
+        f.labels[i] = label;
+      }
+      for (int i = 0; i < levels; ++i) {
+        if (f.labels[i].empty()) f.labels[i] = "level" + std::to_string(i + 1);
+      }
+    }
+    factors.push_back(f);
+  }
+  if (factors.empty()) {
+    bpm::ThrowInputAt(t.file, t.header_line, "", "no factor columns NAME_coded found");
+  }
+  return factors;
+}
+
+enum class Target { kSpeed, kSection, kAngle };
+
+Target TargetOf(const bpm::doe::Factor& f, const std::string& file) {
+  const std::string n = Lower(f.name);
+  if (n.find("speed") != std::string::npos) return Target::kSpeed;
+  if (n.find("section") != std::string::npos || n.find("shape") != std::string::npos)
+    return Target::kSection;
+  if (n.find("angle") != std::string::npos) return Target::kAngle;
+  bpm::ThrowInput(file + ": column " + f.name + "_coded: unknown factor '" + f.name +
+                  "': doe run maps a name containing 'speed' to the wheel speed (r/min), "
+                  "'section' or 'shape' to the groove section, 'angle' to the rise angle (deg)");
+}
+
+// A plan label (or a Table 3 name such as "circular arc") as a groove section.
+bpm::GrooveSection SectionOf(const std::string& label) {
+  std::string t = Lower(label);
+  if (t.find("arc") != std::string::npos) return bpm::GrooveSection::kArc;
+  if (t.find("scoop") != std::string::npos || t.find("spoon") != std::string::npos)
+    return bpm::GrooveSection::kScoop;
+  if (t.find("trapez") != std::string::npos) return bpm::GrooveSection::kTrapezoid;
+  return bpm::ParseGrooveSection(label);  // throws kInput naming the label
+}
+
+// Ensures DIR/results.csv has the columns Y1 and Y2 right after `seed` even when no row has a
+// defined value (e.g. CV with nothing landed): their cells are then empty.
+void EnsureResponseColumns(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return;
+  const bpm::doe::CsvTable t = bpm::doe::ReadCsv(file.string());
+  const int seed = t.ColumnIndex("seed");
+  if (seed < 0 || (t.ColumnIndex("Y1") >= 0 && t.ColumnIndex("Y2") >= 0)) return;
+  std::vector<std::string> cols = t.columns;
+  std::vector<std::vector<std::string>> rows = t.rows;
+  int at = seed + 1;
+  for (const char* name : {"Y1", "Y2"}) {
+    const int have = static_cast<int>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+    if (have < static_cast<int>(cols.size())) {
+      at = have + 1;
+      continue;
+    }
+    cols.insert(cols.begin() + at, name);
+    for (auto& r : rows) r.insert(r.begin() + at, "");
+    ++at;
+  }
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string s;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      s += (i ? "," : "") + bpm::doe::CsvCell(cells[i]);
+    return s + "\n";
+  };
+  std::string text = line(cols);
+  for (const auto& r : rows) text += line(r);
+  bpm::WriteTextAtomically(file, text);
+}
+
+// MPI when the binary has it and runs under mpirun (OMPI_COMM_WORLD_SIZE set); else one process.
+class MpiSession {
+ public:
+  MpiSession() {
+#if defined(BPMCAL_HAVE_MPI)
+    if (std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr) {
+      int initialised = 0;
+      MPI_Initialized(&initialised);
+      if (!initialised) {
+        MPI_Init(nullptr, nullptr);
+        owner_ = true;
+      }
+      active_ = true;
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+      MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    }
+#endif
+  }
+  ~MpiSession() {
+#if defined(BPMCAL_HAVE_MPI)
+    if (owner_) MPI_Finalize();
+#endif
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  void Barrier() {
+#if defined(BPMCAL_HAVE_MPI)
+    if (active_) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+  }
+  // A rank that fails while others wait in the barrier would hang the job: abort it all.
+  [[noreturn]] void Abort(int code) {
+#if defined(BPMCAL_HAVE_MPI)
+    if (active_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+    std::exit(code);
+  }
+  bool parallel() const { return active_ && size_ > 1; }
+
+ private:
+  bool active_ = false, owner_ = false;
+  int rank_ = 0, size_ = 1;
+};
+
+void RunRunCommand(const RunArgs& a) {
+  const bool quiet = std::getenv("BPMCAL_QUIET") != nullptr;
+  // Everything that can be bad input is checked before MPI starts (exit code 2 on every rank).
+  const bpm::doe::CsvTable table = bpm::doe::ReadCsv(a.plan);
+  const std::vector<bpm::doe::Factor> factors = FactorsFromPlanTable(table);
+  std::vector<Target> targets;
+  for (const auto& f : factors) targets.push_back(TargetOf(f, a.plan));
+  const bpm::doe::Plan plan = bpm::doe::PlanFromTable(table, factors);
+  bpm::DischargeOptions base;
+  base.bonds = bpm::ReadBondTable(a.bonds);
+  base.block_file = a.block;
+  base.duration = a.duration;
+  base.blocks = a.blocks;
+  base.threads = a.threads;
+  base.write_frames = false;
+  base.command_line = {bpmcal::CommandLine()};
+  std::string why;
+  if (!base.IsValid(&why)) bpm::ThrowInput("doe run: " + why);
+
+  auto options_for = [&](const bpm::doe::RowContext& row) {
+    bpm::DischargeOptions o = base;
+    for (std::size_t f = 0; f < factors.size(); ++f) {
+      switch (targets[f]) {
+        case Target::kSpeed:
+          o.speed_rpm = factors[f].ToNatural(row.coded[f]);
+          break;
+        case Target::kAngle:
+          o.rise_angle_deg = factors[f].ToNatural(row.coded[f]);
+          break;
+        case Target::kSection:
+          o.section = factors[f].categorical()
+                          ? SectionOf(factors[f].labels[factors[f].NearestLevel(row.coded[f])])
+                          : SectionOf(row.natural[f]);
+          break;
+      }
+    }
+    o.seed = row.seed;
+    o.out_dir = row.row_dir;
+    return o;
+  };
+  // Validate every row's settings up front (e.g. a section label that is no section).
+  for (std::size_t i = 0; i < plan.rows.size(); ++i) {
+    bpm::doe::RowContext ctx;
+    ctx.index = static_cast<int>(i);
+    ctx.coded = plan.rows[i].coded;
+    for (std::size_t f = 0; f < factors.size(); ++f)
+      ctx.natural.push_back(factors[f].NaturalText(plan.rows[i].coded[f]));
+    const bpm::DischargeOptions o = options_for(ctx);
+    if (!o.IsValid(&why))
+      bpm::ThrowInputAt(a.plan, table.lines[i], "",
+                        "doe run: row " + std::to_string(i + 1) + ": " + why);
+  }
+
+  MpiSession mpi;
+  const std::string who =
+      mpi.parallel() ? "doe run [rank " + std::to_string(mpi.rank()) + "]" : "doe run";
+  bpm::doe::RunOptions ro;
+  ro.base_seed = a.seed;
+  ro.rank = mpi.rank();
+  ro.size = mpi.size();
+  bpmcal::Progress overall(who);
+  ro.progress = [&](const bpm::doe::RunProgress& p) {
+    if (quiet) return;
+    std::fprintf(stderr, "%s: row %d finished in %.1f s; %d of %d rows done\n", who.c_str(),
+                 p.row + 1, p.seconds, p.done, p.total);
+  };
+  bpm::doe::RunSummary summary;
+  try {
+    summary = bpm::doe::RunPlan(
+        plan, a.out,
+        [&](const bpm::doe::RowContext& row) {
+          const bpm::DischargeOptions o = options_for(row);
+          if (!quiet) {
+            std::fprintf(stderr, "%s: row %d of %zu: %.6g r/min, %s, %.6g deg, seed %llu\n",
+                         who.c_str(), row.index + 1, plan.rows.size(), o.speed_rpm,
+                         bpm::ToString(o.section).c_str(), o.rise_angle_deg,
+                         static_cast<unsigned long long>(row.seed));
+          }
+          bpmcal::Progress progress(who + " row " + std::to_string(row.index + 1));
+          const bpm::DischargeSummary s =
+              bpm::RunDischarge(o, [&](const bpm::DischargeProgress& p) {
+                char msg[160];
+                std::snprintf(msg, sizeof msg, "t = %.3f of %.3f s, %d landed, %d bonds broken",
+                              p.time, p.duration, p.landed, p.broken_bonds);
+                progress.Update(p.time / p.duration, msg);
+              });
+          const std::vector<std::pair<std::string, double>> all = {
+              {"Y1", s.cv_percent},
+              {"Y2", 100.0 * s.broken_bond_fraction},
+              {"cv_percent", s.cv_percent},
+              {"broken_bond_fraction", s.broken_bond_fraction},
+              {"freed_mass_fraction", s.freed_mass_fraction},
+              {"bonds_broken", static_cast<double>(s.bonds_broken)},
+              {"bonds_formed", static_cast<double>(s.bonds_formed)},
+              {"landed_mass", s.landed_mass},
+              {"removed_mass", s.removed_mass},
+              {"block_mass", s.block_mass},
+              {"revolutions", s.revolutions},
+              {"mass_per_revolution", s.mass_per_revolution},
+              {"eq3_mass_per_revolution", s.eq3_mass_per_revolution},
+              {"mean_wheel_torque", s.mean_wheel_torque},
+              {"wall_seconds", s.wall_seconds}};
+          bpm::doe::RowResult result;
+          for (const auto& [name, value] : all) {
+            if (std::isfinite(value)) {
+              result.emplace_back(name, value);
+            } else if (!quiet && name == "Y1") {
+              std::fprintf(stderr, "%s: row %d: Y1 (CV) undefined, nothing landed: left empty\n",
+                           who.c_str(), row.index + 1);
+            }
+          }
+          return result;
+        },
+        ro);
+  } catch (const bpm::Error& e) {
+    if (!mpi.parallel()) throw;
+    std::cerr << "bpmcal: error: " << who << ": " << e.what() << "\n";
+    mpi.Abort(e.exit_code());
+  } catch (const std::exception& e) {
+    if (!mpi.parallel()) throw;
+    std::cerr << "bpmcal: error: " << who << ": " << e.what() << "\n";
+    mpi.Abort(1);
+  }
+  mpi.Barrier();
+  if (mpi.rank() == 0) {
+    const int gathered = bpm::doe::GatherResults(plan, a.out);
+    EnsureResponseColumns(std::filesystem::path(a.out) / "results.csv");
+    overall.Done();
+    std::cout << "doe run: " << summary.run << " rows run, " << summary.skipped << " already done";
+    if (mpi.parallel()) std::cout << " (rank 0 of " << mpi.size() << ")";
+    std::cout << "; " << gathered << " of " << plan.rows.size() << " rows in " << a.out
+              << "/results.csv\n";
+  } else {
+    std::cout << "doe run [rank " << mpi.rank() << "]: " << summary.run << " rows run, "
+              << summary.skipped << " already done\n";
+  }
+}
 
 void RunPlanCommand(const PlanArgs& a) {
   bpm::doe::DesignOptions o;
@@ -120,12 +464,34 @@ void AddAnalyze(CLI::App* doe) {
   sub->callback([args] { RunAnalyzeCommand(*args); });
 }
 
+void AddRun(CLI::App* doe) {
+  auto args = std::make_shared<RunArgs>();
+  auto* sub = doe->add_subcommand(
+      "run", "Run the discharge for every plan row (resumable; MPI ranks under mpirun)");
+  sub->add_option("plan", args->plan, "plan CSV (doe plan)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--bonds", args->bonds, "TOML file with a [bonds] table (calibrated.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--block", args->block, "Block HDF5 (bpmcal block)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--duration", args->duration, "Simulated time per run, s")->capture_default_str();
+  sub->add_option("--blocks", args->blocks, "Number of blocks per run")->capture_default_str();
+  sub->add_option("--seed", args->seed, "Base seed: row i runs with seed BASE + i")
+      ->capture_default_str();
+  sub->add_option("--threads", args->threads, "OpenMP threads per process (0: default)")
+      ->capture_default_str();
+  sub->add_option("--out", args->out, "output folder (rows/, plan.csv, results.csv)")->required();
+  sub->callback([args] { RunRunCommand(*args); });
+}
+
 }  // namespace
 
 BPMCAL_REGISTER_COMMAND(60, [](CLI::App& app) {
-  auto* doe =
-      app.add_subcommand("doe", "Design of experiments: plan runs, analyse response surfaces");
+  auto* doe = app.add_subcommand(
+      "doe", "Design of experiments: plan runs, run them, analyse response surfaces");
   doe->require_subcommand(1);
   AddPlan(doe);
   AddAnalyze(doe);
+  AddRun(doe);
 });
