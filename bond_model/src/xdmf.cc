@@ -1,5 +1,7 @@
 #include "bond_model/xdmf.h"
 
+#include "bond_model/svg_plot.h"
+
 #include <charconv>
 #include <map>
 #include <sstream>
@@ -70,31 +72,8 @@ void OpenCollection(std::ostringstream& s, const std::string& name) {
 
 }  // namespace
 
-std::string XmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+// The same escaping as the SVG writer's.
+std::string XmlEscape(const std::string& text) { return plot::EscapeXml(text); }
 
 std::string XdmfDocument(const std::string& h5_file, const std::vector<XdmfFrame>& frames) {
   std::ostringstream s;
