@@ -96,8 +96,11 @@ void Simulation::ComputeBondForces(double dt) {
     bond_ti_.assign(nb, Vec3::Zero());
     bond_tj_.assign(nb, Vec3::Zero());
   }
-  std::vector<BondOutput> failed(nb);
-  std::vector<std::uint8_t> broke(nb, 0);
+  // Failures of this step, per bond (kept between steps: no allocation in the step loop).
+  std::vector<BondOutput>& failed = bond_failed_;
+  std::vector<std::uint8_t>& broke = bond_broke_;
+  failed.resize(nb);
+  broke.assign(nb, 0);
   const BondParameters& bp = options_.bonds;
 #pragma omp parallel for if (Parallel()) schedule(static)
   for (int b = 0; b < nb; ++b) {

@@ -1,6 +1,7 @@
 // bpmcal doe run through the executable: one discharge per plan row, results.csv with Y1/Y2,
 // a second run reruns nothing, bad factor columns exit with 2, and two MPI ranks (when mpirun is
 // on PATH) give the same responses as one process. Runs are tiny (1 block, 2 ms simulated).
+#include "../support/cli_runner.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -18,23 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir(const std::string& name) {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("cmd_doe_run_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path Dir(const std::string& name) { return bpm::testing::FreshDir("cmd_doe_run_", name); }
 
 int RunBpmcal(const std::string& prefix, const std::string& args, const fs::path& dir,
               std::string* output) {
-  const fs::path log = dir / "log.txt";
   // The progress lines are part of what is checked: run with them on whatever the environment.
-  const std::string cmd = "env -u BPMCAL_QUIET " + prefix + std::string(BPMCAL_BINARY) + " " +
-                          args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  output->assign(std::istreambuf_iterator<char>(in), {});
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return bpm::testing::RunBpmcal("env -u BPMCAL_QUIET " + prefix, args, dir, output);
 }
 
 fs::path WritePlan(const fs::path& dir, const std::string& text) {

@@ -1,4 +1,5 @@
 // bpmcal wheel through the executable: the STL it writes (mm), the figures it prints, exit codes.
+#include "../support/cli_runner.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -14,22 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir(const std::string& name) {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("cmd_wheel_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Runs bpmcal with the arguments; stdout+stderr go to *output. Returns the exit code.
-int RunBpmcal(const std::string& args, const fs::path& dir, std::string* output) {
-  const fs::path log = dir / "log.txt";
-  const std::string cmd = std::string(BPMCAL_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  output->assign(std::istreambuf_iterator<char>(in), {});
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+fs::path Dir(const std::string& name) { return bpm::testing::FreshDir("cmd_wheel_", name); }
+using bpm::testing::RunBpmcal;
 
 TEST(WheelCli, WritesAMillimetreStlOfTheWheelAndPrintsItsFigures) {
   const fs::path dir = Dir("arc");

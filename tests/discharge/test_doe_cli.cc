@@ -1,4 +1,5 @@
 // bpmcal doe plan / analyze end to end through the executable: files written, exit codes.
+#include "../support/cli_runner.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -15,22 +16,8 @@ namespace fs = std::filesystem;
 
 const std::string kData = BPMCAL_SOURCE_DIR "/experiments_data/";
 
-fs::path Dir(const std::string& name) {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("doe_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Runs bpmcal with the arguments; stdout+stderr go to *output. Returns the exit code.
-int RunBpmcal(const std::string& args, const fs::path& dir, std::string* output) {
-  const fs::path log = dir / "log.txt";
-  const std::string cmd = std::string(BPMCAL_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  output->assign(std::istreambuf_iterator<char>(in), {});
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+fs::path Dir(const std::string& name) { return bpm::testing::FreshDir("doe_cli_", name); }
+using bpm::testing::RunBpmcal;
 
 TEST(DoeCli, PlanWritesTheBoxBehnkenRunTable) {
   const fs::path dir = Dir("plan");
