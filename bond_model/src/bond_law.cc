@@ -15,19 +15,51 @@ BondSection::BondSection(double r_b)
       polar_moment(M_PI * r_b * r_b * r_b * r_b / 2.0),
       moment_of_inertia(M_PI * r_b * r_b * r_b * r_b / 4.0) {}
 
-Vec3 RotateAbout(const Vec3& v, const Vec3& n, double angle) {
-  if (angle == 0.0) return v;
-  const double c = std::cos(angle), s = std::sin(angle);
-  return v * c + n.cross(v) * s + n * (n.dot(v)) * (1.0 - c);
-}
+namespace {
+
+// The rotation about unit axis n by an angle, with its cosine and sine computed once so that it
+// can turn several vectors (Rodrigues: v c + (n x v) s + n (n.v)(1 - c)).
+struct RotationAbout {
+  Vec3 n;
+  double c = 1.0, s = 0.0;
+  bool identity = true;
+  RotationAbout(const Vec3& axis, double angle) : n(axis) {
+    if (angle == 0.0) return;
+    c = std::cos(angle);
+    s = std::sin(angle);
+    identity = false;
+  }
+  Vec3 operator()(const Vec3& v) const {
+    if (identity) return v;
+    return v * c + n.cross(v) * s + n * (n.dot(v)) * (1.0 - c);
+  }
+};
+
+// The rotation that takes unit vector a onto unit vector b, prepared once for several vectors.
+struct RotationFromTo {
+  Vec3 axis = Vec3::UnitX();
+  double c = 1.0, s = 0.0;
+  bool identity = true;
+  RotationFromTo(const Vec3& a, const Vec3& b) {
+    const Vec3 k = a.cross(b);
+    s = k.norm();   // sin of the angle
+    c = a.dot(b);   // cos of the angle
+    if (s < 1e-300) return;  // same direction (antiparallel cannot happen in one step)
+    axis = k / s;
+    identity = false;
+  }
+  Vec3 operator()(const Vec3& v) const {
+    if (identity) return v;
+    return v * c + axis.cross(v) * s + axis * (axis.dot(v)) * (1.0 - c);
+  }
+};
+
+}  // namespace
+
+Vec3 RotateAbout(const Vec3& v, const Vec3& n, double angle) { return RotationAbout(n, angle)(v); }
 
 Vec3 RotateFromTo(const Vec3& v, const Vec3& a, const Vec3& b) {
-  const Vec3 k = a.cross(b);
-  const double s = k.norm();      // sin of the angle
-  const double c = a.dot(b);      // cos of the angle
-  if (s < 1e-300) return v;       // same direction (antiparallel cannot happen in one step)
-  const Vec3 axis = k / s;
-  return v * c + axis.cross(v) * s + axis * (axis.dot(v)) * (1.0 - c);
+  return RotationFromTo(a, b)(v);
 }
 
 BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b) {
@@ -54,8 +86,11 @@ BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b
   // Turn the stored tangential vectors with the bond: tilt of the axis, then the mean spin about
   // it, so that a rigidly rotating pair builds no stress (physics.md §3).
   const double spin = 0.5 * (in.w_i + in.w_j).dot(n) * in.dt;
-  b->shear_force = RotateAbout(RotateFromTo(b->shear_force, b->axis, n), n, spin);
-  b->bending_moment = RotateAbout(RotateFromTo(b->bending_moment, b->axis, n), n, spin);
+  // Both rotations are prepared once and applied to both vectors (one sincos per bond-step).
+  const RotationFromTo tilt(b->axis, n);
+  const RotationAbout turn(n, spin);
+  b->shear_force = turn(tilt(b->shear_force));
+  b->bending_moment = turn(tilt(b->bending_moment));
   b->shear_force -= b->shear_force.dot(n) * n;
   b->bending_moment -= b->bending_moment.dot(n) * n;
   b->axis = n;
