@@ -21,7 +21,8 @@ struct CalibrateArgs {
   std::string config, block, out, start_bonds, fit = "all", start_scale, force_unit;
   int global = -1, max_iterations = 0, threads = 0;
   double speed_factor = 0.0;
-  bool no_profiles = false;
+  bool no_profiles = false, polish = false;
+  std::string strategy;
   std::uint64_t seed = 1;
 };
 
@@ -69,6 +70,16 @@ void ReadCalibrationConfig(const std::string& path, bpm::CalibrationOptions* o) 
   o->global_samples = static_cast<int>(r.Integer("global_samples", o->global_samples));
   o->global_refine = static_cast<int>(r.Integer("global_refine", o->global_refine));
   o->profiles = r.Bool("profiles", o->profiles);
+  const std::string st = r.String("strategy", bpm::ToString(o->strategy));
+  if (st == "staged") o->strategy = bpm::CalibrationStrategy::kStaged;
+  else if (st == "curve") o->strategy = bpm::CalibrationStrategy::kCurve;
+  else r.Fail("strategy", "expected \"staged\" or \"curve\", got \"" + st + "\"");
+  o->elastic_fraction = r.Number("elastic_fraction", o->elastic_fraction);
+  o->peak_window = static_cast<int>(r.Integer("peak_window", o->peak_window));
+  o->fracture_drop = r.Number("fracture_drop", o->fracture_drop);
+  o->strength_rounds = static_cast<int>(r.Integer("strength_rounds", o->strength_rounds));
+  o->strength_tolerance = r.Number("strength_tolerance", o->strength_tolerance);
+  o->polish = r.Bool("polish", o->polish);
   const auto fit = r.StringArray("fit");
   if (!fit.empty()) {
     o->fit.clear();
@@ -100,6 +111,11 @@ void AddCalibrateCommand(CLI::App& app) {
   sub->add_option("--speed-factor", a->speed_factor, "Accelerated platen speed multiplier");
   sub->add_option("--force-unit", a->force_unit, "Force unit when the file gives none");
   sub->add_flag("--no-profiles", a->no_profiles, "Skip the cost profiles");
+  sub->add_option("--strategy", a->strategy,
+                  "staged (default: stiffness from the elastic part, strength from the peak) or "
+                  "curve (Levenberg-Marquardt on the whole curve)")
+      ->check(CLI::IsMember({"staged", "curve"}));
+  sub->add_flag("--polish", a->polish, "staged: finish with a whole-curve Levenberg-Marquardt fit");
   sub->add_option("--threads", a->threads, "Simulations run in parallel (0: default)");
   sub->add_option("--out", a->out, "Output folder")->required();
   sub->callback([a] {
@@ -117,6 +133,9 @@ void AddCalibrateCommand(CLI::App& app) {
     if (a->max_iterations > 0) o.max_iterations = a->max_iterations;
     if (a->speed_factor > 0) o.compression.speed_factor = a->speed_factor;
     if (a->no_profiles) o.profiles = false;
+    if (a->strategy == "staged") o.strategy = bpm::CalibrationStrategy::kStaged;
+    if (a->strategy == "curve") o.strategy = bpm::CalibrationStrategy::kCurve;
+    if (a->polish) o.polish = true;
     o.threads = a->threads;
     std::string why;
     if (!o.IsValid(&why)) bpm::ThrowInput("calibration: " + why);

@@ -14,8 +14,13 @@
 #include "bond_model/error.h"
 #include "calibration/calibration_objective.h"
 #include "calibration/curve_ops.h"
+#include "calibration/staged_fit.h"
 
 namespace bpm {
+
+const char* ToString(CalibrationStrategy s) {
+  return s == CalibrationStrategy::kStaged ? "staged" : "curve";
+}
 
 bool CalibrationOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
@@ -46,6 +51,18 @@ bool CalibrationOptions::IsValid(std::string* error) const {
   if (!(fd_step > 0.0 && fd_step < 1.0)) return fail("fd_step must be in (0, 1)");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (global_samples < 0 || global_refine < 1) return fail("global_samples >= 0, global_refine >= 1");
+  if (strategy == CalibrationStrategy::kStaged) {
+    if (global_samples > 0)
+      return fail("the global stage belongs to strategy 'curve' (the staged fit starts from its "
+                  "own stages)");
+    if (!(elastic_fraction > 0.05 && elastic_fraction < 0.9))
+      return fail("elastic_fraction must be in (0.05, 0.9)");
+    if (peak_window < 1) return fail("peak_window must be >= 1");
+    if (!(fracture_drop > 0.0 && fracture_drop < 1.0)) return fail("fracture_drop must be in (0, 1)");
+    if (!(elastic_fd_step > 0.0 && elastic_fd_step < 1.0)) return fail("elastic_fd_step must be in (0, 1)");
+    if (strength_rounds < 1) return fail("strength_rounds must be >= 1");
+    if (!(strength_tolerance > 0.0)) return fail("strength_tolerance must be > 0");
+  }
   std::string why;
   if (!compression.IsValid(&why)) return fail("compression: " + why);
   return true;
@@ -141,6 +158,12 @@ void Identify(CalibrationSummary* s, const Eigen::MatrixXd& cov_theta) {
   const int n = static_cast<int>(s->parameters.size());
   for (int a = 0; a < n; ++a) {
     FittedParameter& fp = s->parameters[a];
+    if (!fp.reason.empty()) {  // set by the strategy (e.g. kept fixed by the staged fit)
+      fp.determined = false;
+      s->notes.push_back(std::string(Name(fp.param)) + " is not determined by the data: " +
+                         fp.reason + "; suggestion: " + fp.suggestion);
+      continue;
+    }
     double worst = 0.0;
     int partner = -1;
     for (int b = 0; b < n; ++b)
@@ -190,6 +213,76 @@ void Identify(CalibrationSummary* s, const Eigen::MatrixXd& cov_theta) {
   (void)cov_theta;
 }
 
+// The staged fit's own error bars replace the whole-curve linearisation (which does not see the
+// roughness floor): stage 1's covariance for the stiffnesses, the peak-root error for the
+// strengths. Valid at the staged result; after a polish that moved the point they are kept as
+// the error bars of the staged estimate and the report says so.
+void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
+                       const Eigen::VectorXd& best, const Eigen::VectorXd& staged_theta,
+                       CalibrationSummary* s) {
+  const int n = static_cast<int>(s->parameters.size());
+  Eigen::MatrixXd corr = Eigen::MatrixXd::Identity(n, n);
+  auto index_in = [](const std::vector<BondParam>& v, BondParam p) {
+    return static_cast<int>(std::find(v.begin(), v.end(), p) - v.begin());
+  };
+  for (int a = 0; a < n; ++a) {
+    FittedParameter& fp = s->parameters[a];
+    const int e = index_in(st.stage1, fp.param);
+    if (e < static_cast<int>(st.stage1.size())) {
+      // The larger of the linearised and the sandwich estimates (force noise grows with force).
+      fp.relative_error = std::max(st.elastic.parameters[e].relative_error,
+                                   st.elastic.parameters[e].robust_relative_error);
+      for (int b = 0; b < n; ++b) {
+        const int f = index_in(st.stage1, s->parameters[b].param);
+        if (b != a && f < static_cast<int>(st.stage1.size()))
+          corr(a, b) = st.elastic.correlation(e, f);
+      }
+    } else if (index_in(st.stage2, fp.param) < static_cast<int>(st.stage2.size())) {
+      fp.relative_error = st.strength_log_error;
+      for (int b = 0; b < n; ++b)
+        if (b != a && index_in(st.stage2, s->parameters[b].param) < static_cast<int>(st.stage2.size()))
+          corr(a, b) = 1.0;  // one common factor
+      if (st.stage2.size() > 1) {
+        fp.reason = "the first fracture sets one strength level: critical_normal_stress and "
+                    "critical_shear_stress were fitted as one factor (their ratio kept at the "
+                    "start's, the standard error is the factor's); a uniaxial curve cannot tell a "
+                    "tension failure at sigma_c from a shear failure at a lower tau_c";
+        fp.suggestion = "fix critical_shear_stress (or its ratio to critical_normal_stress: 0.8 in "
+                        "Table 1) and fit critical_normal_stress, or add a shear test";
+      }
+    } else if (fp.param == BondParam::kDiskRadius) {
+      fp.relative_error = INFINITY;
+      fp.reason = "the staged fit keeps it at its start value: the elastic slope sees S_n R_B^2 "
+                  "(k = S_n pi R_B^2), not S_n and R_B apart";
+      fp.suggestion = "fix disk_radius at a measured or published value (it is kept) and read "
+                      "normal_stiffness_per_area with it";
+    }
+    fp.std_error = fp.value * fp.relative_error;
+  }
+  s->correlation = corr;
+  std::ostringstream e;
+  e.precision(4);
+  if (!st.stage1.empty()) {
+    e << "elastic stage (curve up to " << 100 * o.elastic_fraction << " % of the strength feature, bonds "
+      << "unbreakable): " << st.elastic.evaluations << " simulations, RMS residual "
+      << 100 * st.elastic.rms_relative_residual << " % of the elastic part's peak";
+    s->stages.push_back(e.str());
+    e.str("");
+  }
+  if (!st.stage2.empty()) {
+    e << "strength stage: factor " << std::exp(st.strength_log_factor) << " on the start's "
+      << "strength(s) (P: first fracture or highest force), " << st.strength_theta.size()
+      << " simulations; d ln P / d ln strength = "
+      << st.strength_slope << ", roughness of ln P about that line " << st.roughness
+      << ", measured peak noise " << st.peak_noise << " (in ln P): standard error "
+      << 100 * st.strength_log_error << " %";
+    s->stages.push_back(e.str());
+  }
+  if ((best - staged_theta).norm() > 1e-12)
+    s->stages.push_back("whole-curve polish moved the point; the standard errors are the staged "
+                        "estimate's");
+}
+
 }  // namespace
 
 CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<ForceCurve>& measured_in,
@@ -219,6 +312,19 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   CalibrationSummary s;
   s.measured = obj.measured();
 
+  // Staged fit: its result is the start of an optional whole-curve polish.
+  s.strategy = o.strategy;
+  StagedFitResult staged;
+  const bool is_staged = o.strategy == CalibrationStrategy::kStaged;
+  Eigen::VectorXd staged_theta = Eigen::VectorXd::Zero(n);
+  if (is_staged) {
+    staged = RunStagedFit(o, measured_in, block, progress);
+    for (int k = 0; k < n; ++k)
+      staged_theta[k] = std::log(Get(staged.fitted, o.fit[k]) / Get(o.start, o.fit[k]));
+    s.iterations += staged.elastic.iterations;
+    for (const auto& note : staged.notes) s.notes.push_back(note);
+  }
+
   // Starts: the given start, or the best Latin-hypercube samples.
   std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
   Eigen::VectorXd r0;
@@ -245,6 +351,15 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   Eigen::VectorXd best;
   double best_cost = 1e300;
   ceres::Solver::Summary best_summary;
+  if (is_staged) {
+    best = staged_theta;
+    Eigen::VectorXd rb;
+    if (!obj.Residuals(best, &rb))
+      ThrowSimulation("calibration: the simulation at the staged fit's result failed");
+    best_cost = Cost(rb);
+    best_summary.message = "staged fit (elastic stage + peak-force root)";
+    starts.assign(o.polish ? 1 : 0, staged_theta);
+  }
   for (std::size_t k = 0; k < starts.size(); ++k) {
     Eigen::VectorXd theta = starts[k];
     ceres::Problem problem;
@@ -273,6 +388,7 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
       best_cost = sum.final_cost;
       best = theta;
       best_summary = sum;
+      if (is_staged) best_summary.message = "staged fit, then whole-curve polish: " + sum.message;
     }
   }
   s.final_cost = best_cost;
@@ -290,6 +406,7 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   double* jj[] = {J.data()};
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, std::nan(""));
   std::vector<double> null_weight(n, 0.0);  // share of each parameter in the Jacobian's null space
+  Eigen::MatrixXd robust_cov = Eigen::MatrixXd::Constant(n, n, std::nan(""));
   if (cost.Evaluate(pp, res.data(), jj)) {
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
     for (int q = 0; q < n; ++q)
@@ -301,6 +418,18 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
     for (int q = 0; q < s.singular_values.size(); ++q)
       s.jacobian_rank += s.singular_values[q] > 1e-6 * smax ? 1 : 0;
     s.condition_number = s.singular_values[n - 1] > 0 ? smax / s.singular_values[n - 1] : INFINITY;
+    // Sandwich covariance (J^T J)^+ J^T diag(r^2) J (J^T J)^+ x m / (m - n), pseudo-inverse by SVD.
+    {
+      Eigen::MatrixXd jtj_pinv = Eigen::MatrixXd::Zero(n, n);
+      for (int q = 0; q < n; ++q) {
+        const double sv = svd.singularValues()[q];
+        if (sv > 1e-6 * svd.singularValues()[0])
+          jtj_pinv += svd.matrixV().col(q) * svd.matrixV().col(q).transpose() / (sv * sv);
+      }
+      const Eigen::MatrixXd Jd = J;
+      const Eigen::MatrixXd meat = Jd.transpose() * res.array().square().matrix().asDiagonal() * Jd;
+      robust_cov = jtj_pinv * meat * jtj_pinv * (m > n ? double(m) / (m - n) : 1.0);
+    }
     ceres::Problem cp;
     Eigen::VectorXd theta = best;
     cp.AddResidualBlock(new DemCost(&obj, hi, o.fd_step), nullptr, theta.data());
@@ -334,10 +463,13 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
     fp.upper = fp.start * std::exp(hi[k]);
     // theta = ln p: sd(p) ~ p sd(theta).
     fp.relative_error = std::sqrt(std::max(0.0, cov(k, k)));
+    fp.robust_relative_error = std::sqrt(std::max(0.0, robust_cov(k, k)));
     if (!std::isfinite(cov(k, k)) || null_weight[k] > 0.5) fp.relative_error = INFINITY;
+    if (!std::isfinite(robust_cov(k, k)) || null_weight[k] > 0.5) fp.robust_relative_error = INFINITY;
     fp.std_error = fp.value * fp.relative_error;
     s.parameters.push_back(fp);
   }
+  if (is_staged) ApplyStagedErrors(staged, o, best, staged_theta, &s);
   Identify(&s, cov);
 
   if (o.profiles) {
@@ -364,8 +496,8 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
     }
   }
   s.simulated = obj.SimulatedCurves(best);
-  s.evaluations = obj.evaluations();
-  s.failed_evaluations = obj.failures();
+  s.evaluations = obj.evaluations() + staged.evaluations;
+  s.failed_evaluations = obj.failures() + staged.failed;
   for (const auto& note : obj.failure_notes()) s.notes.push_back("failed evaluation: " + note);
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return s;
@@ -383,7 +515,9 @@ std::string CalibrationSummary::BriefReport() const {
 std::string CalibrationSummary::FullReport() const {
   std::ostringstream s;
   s.precision(4);
-  s << BriefReport() << "\n" << "termination: " << termination << "\n";
+  s << BriefReport() << "\n" << "strategy: " << ToString(strategy) << "; termination: "
+    << termination << "\n";
+  for (const auto& st : stages) s << "  " << st << "\n";
   s << "parameter                      value        std.error   rel.err   determined\n";
   for (const auto& p : parameters) {
     char line[200];

@@ -30,6 +30,8 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
   j["failed_evaluations"] = s.failed_evaluations;
   j["wall_time_s"] = s.wall_time;
   j["termination"] = s.termination;
+  j["strategy"] = ToString(s.strategy);
+  j["stages"] = s.stages;
   j["jacobian_rank"] = s.jacobian_rank;
   j["condition_number"] = s.condition_number;
   j["fd_step_ln"] = o.fd_step;
@@ -41,7 +43,9 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
   for (const auto& p : s.parameters) {
     params.push_back({{"name", Name(p.param)}, {"unit", Unit(p.param)}, {"start", p.start},
                       {"value", p.value}, {"std_error", p.std_error},
-                      {"relative_error", p.relative_error}, {"lower", p.lower}, {"upper", p.upper},
+                      {"relative_error", p.relative_error},
+                      {"robust_relative_error", p.robust_relative_error},
+                      {"lower", p.lower}, {"upper", p.upper},
                       {"determined", p.determined}, {"reason", p.reason},
                       {"suggestion", p.suggestion}, {"profile_ln_offset", p.profile_theta},
                       {"profile_cost", p.profile_cost}});

@@ -50,6 +50,7 @@ TEST(Calibrate, RecoversNormalStiffnessFromTheElasticPartStartingOffByTwoEitherW
   for (double factor : {2.0, 0.5}) {
     SCOPED_TRACE(factor);
     CalibrationOptions o;
+    o.strategy = CalibrationStrategy::kCurve;  // the whole-curve Levenberg-Marquardt path
     o.fit = {BondParam::kNormalStiffness};
     o.start = truth;
     o.start.normal_stiffness_per_area *= factor;

@@ -25,7 +25,21 @@
 
 namespace bpm {
 
+// kStaged (default): stiffnesses from the pre-failure part of the curve, then the strengths from
+// the peak force (staged_fit.h), then, with `polish`, Levenberg-Marquardt on the whole curve.
+// kCurve: Levenberg-Marquardt on the whole curve from the start (or the global stage's best).
+enum class CalibrationStrategy { kStaged, kCurve };
+const char* ToString(CalibrationStrategy s);
+
 struct CalibrationOptions {
+  CalibrationStrategy strategy = CalibrationStrategy::kStaged;
+  double elastic_fraction = 0.5;                 // kStaged: elastic part up to this x P
+  int peak_window = 5;                           // kStaged: moving-average samples for peaks
+  double fracture_drop = 0.1;                    // kStaged: drop that marks the first fracture
+  double elastic_fd_step = 0.02;                 // kStaged: difference step of the elastic stage
+  int strength_rounds = 6;                       // kStaged: at most this many 2-point rounds
+  double strength_tolerance = 0.003;             // kStaged: |ln P_sim/P_meas| to stop at
+  bool polish = false;                           // kStaged: whole-curve LM afterwards
   std::vector<BondParam> fit = {kAllBondParams.begin(), kAllBondParams.end()};
   BondParameters start;                          // start point; fixed parameters stay here
   std::vector<ParamBounds> bounds;               // per kAllBondParams index; empty: defaults
@@ -51,6 +65,9 @@ struct FittedParameter {
   double start = 0, value = 0, lower = 0, upper = 0;  // SI
   double std_error = 0;        // SI, from the covariance (linearised)
   double relative_error = 0;   // std_error / value
+  // Sandwich (heteroscedasticity-consistent, HC1) estimate of the same: it does not assume that
+  // every residual has the same variance (force noise that grows with the force does not).
+  double robust_relative_error = 0;
   bool determined = true;      // false: the data cannot determine it (see reason)
   std::string reason, suggestion;
   std::vector<double> profile_theta, profile_cost;  // cost slice (others fixed)
@@ -69,6 +86,8 @@ struct CalibrationSummary {
   double wall_time = 0;                      // s
   std::string termination;                   // Ceres's message
   std::vector<std::string> notes;            // identifiability and failure notes
+  CalibrationStrategy strategy = CalibrationStrategy::kStaged;
+  std::vector<std::string> stages;           // what each stage of a staged fit found
   std::vector<ForceCurve> measured;          // as fitted (after trigger)
   std::vector<ForceCurve> simulated;         // at the optimum, on the grid
   std::string BriefReport() const;
