@@ -12,6 +12,7 @@
 #include "calibration/compression_config.h"
 #include "calibration/instrument_reader.h"
 #include "command.h"
+#include "mpi_session.h"
 #include "progress.h"
 
 namespace {
@@ -155,11 +156,32 @@ void AddCalibrateCommand(CLI::App& app) {
     } else {
       block = bpm::LoadBlock(a->block);
     }
-    std::cerr << "calibrate: " << curves.size() << " curve(s), " << block.size()
-              << " granules, fitting " << o.fit.size() << " parameter(s)\n";
-    const bpm::CalibrationSummary s = bpm::Calibrate(o, curves, block, [](const std::string& line) {
-      if (!std::getenv("BPMCAL_QUIET")) std::cerr << "calibrate: " << line << "\n";
-    });
+    // Under mpirun every rank runs the same (deterministic) fit and the batches of simulations
+    // are spread over the ranks; rank 0 reports and writes.
+    MpiSession mpi;
+    const bool lead = mpi.rank() == 0;
+    if (mpi.parallel()) {
+      const int threads = o.threads;
+      o.map = [&mpi, threads](int count, const std::function<bpm::JobResult(int)>& job) {
+        return mpi.Map(count, job, threads);
+      };
+    }
+    if (lead)
+      std::cerr << "calibrate: " << curves.size() << " curve(s), " << block.size()
+                << " granules, fitting " << o.fit.size() << " parameter(s)"
+                << (mpi.parallel() ? " on " + std::to_string(mpi.size()) + " MPI ranks" : "")
+                << "\n";
+    bpm::CalibrationSummary s;
+    try {
+      s = bpm::Calibrate(o, curves, block, [lead](const std::string& line) {
+        if (lead && !std::getenv("BPMCAL_QUIET")) std::cerr << "calibrate: " << line << "\n";
+      });
+    } catch (const bpm::Error& e) {
+      if (!mpi.parallel()) throw;
+      std::cerr << "bpmcal: error: calibrate [rank " << mpi.rank() << "]: " << e.what() << "\n";
+      mpi.Abort(e.exit_code());
+    }
+    if (!lead) return;
     bpm::WriteCalibrationOutputs(a->out, o, s, a->data);
     std::cout << s.FullReport() << "calibrate: results in " << a->out << "\n";
   });

@@ -12,13 +12,11 @@
 #include <memory>
 #include <optional>
 
-#if defined(BPMCAL_HAVE_MPI)
-#include <mpi.h>
-#endif
 
 #include "bond_model/atomic_file.h"
 #include "bond_model/error.h"
 #include "command.h"
+#include "mpi_session.h"
 #include "discharge/discharge_run.h"
 #include "discharge/doe_analysis.h"
 #include "discharge/doe_design.h"
@@ -193,51 +191,6 @@ void EnsureResponseColumns(const std::filesystem::path& file) {
   bpm::WriteTextAtomically(file, text);
 }
 
-// MPI when the binary has it and runs under mpirun (OMPI_COMM_WORLD_SIZE set); else one process.
-class MpiSession {
- public:
-  MpiSession() {
-#if defined(BPMCAL_HAVE_MPI)
-    if (std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr) {
-      int initialised = 0;
-      MPI_Initialized(&initialised);
-      if (!initialised) {
-        MPI_Init(nullptr, nullptr);
-        owner_ = true;
-      }
-      active_ = true;
-      MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-      MPI_Comm_size(MPI_COMM_WORLD, &size_);
-    }
-#endif
-  }
-  ~MpiSession() {
-#if defined(BPMCAL_HAVE_MPI)
-    if (owner_) MPI_Finalize();
-#endif
-  }
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-  void Barrier() {
-#if defined(BPMCAL_HAVE_MPI)
-    if (active_) MPI_Barrier(MPI_COMM_WORLD);
-#endif
-  }
-  // A rank that fails while others wait in the barrier would hang the job: abort it all.
-  [[noreturn]] void Abort(int code) {
-#if defined(BPMCAL_HAVE_MPI)
-    if (active_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
-#endif
-    std::exit(code);
-  }
-  bool parallel() const { return active_ && size_ > 1; }
-
- private:
-  bool active_ = false, owner_ = false;
-  int rank_ = 0, size_ = 1;
-};
 
 void RunRunCommand(const RunArgs& a) {
   const bool quiet = std::getenv("BPMCAL_QUIET") != nullptr;

@@ -1,7 +1,5 @@
 #include "calibration/calibration_objective.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -55,7 +53,6 @@ bool CurveObjective::Simulate(const Eigen::VectorXd& theta, Eigen::VectorXd* r,
     res = RunCompression(block_, ToParameters(theta), co);
   } catch (const Error& e) {
     std::lock_guard<std::mutex> lock(mutex_);
-    ++failures_;
     if (failure_notes_.size() < 20) failure_notes_.push_back(e.what());
     return false;
   }
@@ -104,18 +101,28 @@ std::vector<char> CurveObjective::Batch(const std::vector<Eigen::VectorXd>& thet
       }
     }
   }
-  const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int i = 0; i < n; ++i) {
-    if (!todo[i]) continue;
+  std::vector<int> jobs;
+  for (int i = 0; i < n; ++i)
+    if (todo[i]) jobs.push_back(i);
+  // A failed simulation comes back as an empty result (residual vectors are never empty).
+  auto job = [&](int q) -> JobResult {
     Eigen::VectorXd r;
-    ok[i] = Simulate(thetas[i], &r, nullptr);
-    (*residuals)[i] = r;
+    if (!Simulate(thetas[jobs[q]], &r, nullptr)) return {};
+    return JobResult(r.data(), r.data() + r.size());
+  };
+  const int count = static_cast<int>(jobs.size());
+  const std::vector<JobResult> results =
+      options_.map ? options_.map(count, job) : OpenMpMap(options_.threads, count, job);
+  for (int q = 0; q < count; ++q) {
+    const int i = jobs[q];
+    ok[i] = !results[q].empty();
+    (*residuals)[i] = Eigen::Map<const Eigen::VectorXd>(results[q].data(), results[q].size());
   }
   std::lock_guard<std::mutex> lock(mutex_);
   for (int i = 0; i < n; ++i) {
     if (!todo[i]) continue;
     ++evaluations_;
+    if (!ok[i]) ++failures_;  // counted from the results: the same on every MPI rank
     cache_[std::vector<double>(thetas[i].data(), thetas[i].data() + thetas[i].size())] = {
         ok[i] != 0, (*residuals)[i]};
   }

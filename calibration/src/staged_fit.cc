@@ -2,8 +2,6 @@
 // and the strength stage (the peak-force root). See staged_fit.h.
 #include "calibration/staged_fit.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -197,11 +195,8 @@ StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<Forc
   };
   // g(theta) = mean_c ln(P_sim,c / P_meas,c), NaN when the simulation fails.
   auto evaluate = [&](const std::vector<double>& thetas) {
-    std::vector<double> g(thetas.size(), std::nan(""));
     std::vector<std::string> errors(thetas.size());
-    const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int i = 0; i < static_cast<int>(thetas.size()); ++i) {
+    auto job = [&](int i) -> JobResult {
       CompressionOptions co = o.compression;
       co.threads = 1;
       co.max_displacement = t_end * co.platen_speed * 1.02 + 2.0 * co.sample_displacement;
@@ -218,17 +213,24 @@ StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<Forc
             if (std::isfinite(x)) f.push_back(x);
           sum += std::log(FindStrengthFeature(f, window, o.fracture_drop).force / meas_peak[c]);
         }
-        g[i] = sum / static_cast<double>(meas.size());
+        return {sum / static_cast<double>(meas.size())};
       } catch (const Error& e) {
-        errors[i] = e.what();
+        errors[i] = e.what();  // only the process that ran it knows the message
+        return {};
       }
-    }
+    };
+    const int count = static_cast<int>(thetas.size());
+    const std::vector<JobResult> res = o.map ? o.map(count, job) : OpenMpMap(o.threads, count, job);
+    std::vector<double> g(thetas.size(), std::nan(""));
+    for (int i = 0; i < count; ++i)
+      if (!res[i].empty()) g[i] = res[i][0];
     for (std::size_t i = 0; i < thetas.size(); ++i) {
       ++r.evaluations;
       if (!std::isfinite(g[i])) {
         ++r.failed;
         r.notes.push_back("staged fit: strength evaluation at factor " +
-                          std::to_string(std::exp(thetas[i])) + " failed: " + errors[i]);
+                          std::to_string(std::exp(thetas[i])) + " failed: " +
+                          (errors[i].empty() ? std::string("(on another MPI rank)") : errors[i]));
       } else {
         r.strength_theta.push_back(thetas[i]);
         r.strength_g.push_back(g[i]);

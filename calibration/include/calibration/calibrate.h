@@ -22,6 +22,7 @@
 #include "calibration/bond_parameter_space.h"
 #include "calibration/compression.h"
 #include "calibration/force_curve.h"
+#include "calibration/parallel_map.h"
 
 namespace bpm {
 
@@ -54,8 +55,9 @@ struct CalibrationOptions {
   bool profiles = true;                          // cost slices along each fitted parameter
   std::vector<double> profile_offsets = {-0.3, -0.1, 0.1, 0.3};  // in ln(p)
   int threads = 0;                               // evaluations run in parallel (0: default)
-  // Evaluations spread over MPI ranks: set by the CLI when run under mpirun.
-  std::function<void(std::vector<Eigen::VectorXd>*)> distribute;  // optional
+  // How batches of simulations run: empty = OpenMP threads (`threads`); the CLI sets one that
+  // spreads them over MPI ranks under mpirun (parallel_map.h).
+  ParallelMap map;
 
   bool IsValid(std::string* error) const;
 };
