@@ -26,6 +26,8 @@ struct CompressArgs {
   std::string taxt_export;
   double noise_g = 0.0;
   std::uint64_t noise_seed = 1;
+  long long checkpoint_every = 0;
+  std::string checkpoint_dir, resume;
 };
 
 void AddCompressCommand(CLI::App& app) {
@@ -50,6 +52,13 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--noise-seed", a->noise_seed, "Export: noise seed");
   sub->add_option("--threads", a->threads, "OpenMP threads (0: default)");
   sub->add_option("--out", a->out, "Output folder")->required();
+  sub->add_option("--checkpoint-every", a->checkpoint_every,
+                  "Write a checkpoint every N engine steps (0: never)");
+  sub->add_option("--checkpoint-dir", a->checkpoint_dir,
+                  "Checkpoint folder (default: OUT/checkpoint)");
+  sub->add_option("--resume", a->resume,
+                  "Carry on from the latest checkpoint in this folder (same inputs and options)")
+      ->check(CLI::ExistingDirectory);
   sub->callback([a] {
     bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
                                                   : bpm::ReadCompressionConfig(a->config);
@@ -83,16 +92,28 @@ void AddCompressCommand(CLI::App& app) {
                     r.force_N.empty() ? 0.0 : r.force_N.back(), r.peak_force);
       progress.Update(f, msg);
     };
-    const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report);
+    if (a->checkpoint_every < 0) bpm::ThrowInput("--checkpoint-every: expected >= 0 steps");
+    bpm::CheckpointOptions ck;
+    ck.every_steps = a->checkpoint_every;
+    ck.dir = a->checkpoint_dir.empty() ? std::filesystem::path(a->out) / "checkpoint"
+                                       : std::filesystem::path(a->checkpoint_dir);
+    ck.resume_dir = a->resume;
+    const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report, ck);
     progress.Done();
     std::optional<bpm::CompressionResult> half;
     if (a->rate_check && o.method == bpm::CompressionMethod::kAccelerated) {
       bpm::CompressionOptions o2 = o;
       o2.speed_factor = o.speed_factor / 2;
       bpmcal::Progress p2("compress (half speed)");
-      half = bpm::RunCompression(block, bonds, o2, [&](double f, const bpm::CompressionResult&) {
-        p2.Update(f, "");
-      });
+      // The half-speed run checkpoints into its own subfolder.
+      bpm::CheckpointOptions ck2 = ck;
+      ck2.dir = ck.dir / "half_speed";
+      ck2.resume_dir.clear();
+      if (ck.resuming() && std::filesystem::exists(ck.resume_dir / "half_speed" / "latest"))
+        ck2.resume_dir = ck.resume_dir / "half_speed";
+      half = bpm::RunCompression(
+          block, bonds, o2, [&](double f, const bpm::CompressionResult&) { p2.Update(f, ""); },
+          ck2);
     }
     bpm::WriteCompressionOutputs(a->out, block, bonds, o, r, half);
     if (!a->taxt_export.empty())

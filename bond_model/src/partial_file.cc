@@ -37,6 +37,30 @@ void PartialTextFile::Commit() {
   RenameOrThrow(PartialPath(path_), path_);
 }
 
+std::uintmax_t PartialTextFile::Flush() {
+  out_.flush();
+  if (!out_) ThrowIo("cannot write " + PartialPath(path_).string());
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(PartialPath(path_), ec);
+  if (ec) ThrowIo("cannot stat " + PartialPath(path_).string() + ": " + ec.message());
+  return size;
+}
+
+void PartialTextFile::Reopen(const std::filesystem::path& path, std::uintmax_t size) {
+  path_ = path;
+  const std::filesystem::path tmp = PartialPath(path);
+  std::error_code ec;
+  const std::uintmax_t now = std::filesystem::file_size(tmp, ec);
+  if (ec || now < size)
+    ThrowInput("cannot resume: " + tmp.string() +
+               (ec ? " is missing" : " is shorter than at the checkpoint") +
+               " (was the out folder changed since?)");
+  std::filesystem::resize_file(tmp, size, ec);
+  if (ec) ThrowIo("cannot truncate " + tmp.string() + ": " + ec.message());
+  out_.open(tmp, std::ios::binary | std::ios::app);
+  if (!out_) ThrowIo("cannot open " + tmp.string() + " for writing");
+}
+
 std::string FormatDouble(double value) {
   char text[64];
   const auto result = std::to_chars(text, text + sizeof(text), value);

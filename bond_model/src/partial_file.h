@@ -23,6 +23,11 @@ class PartialTextFile {
   void WriteLine(const std::string& line);  // appends line and a newline
   // Closes and renames to the final name. Throws kIo when writing or renaming failed.
   void Commit();
+  // Checkpoints: Flush writes everything out and returns the size of "<path>.partial" in bytes;
+  // Reopen cuts an existing "<path>.partial" back to `size` bytes and appends from there (throws
+  // kInput when it is missing or shorter).
+  std::uintmax_t Flush();
+  void Reopen(const std::filesystem::path& path, std::uintmax_t size);
 
  private:
   std::filesystem::path path_;

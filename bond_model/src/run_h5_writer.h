@@ -15,6 +15,8 @@
 
 namespace bpm {
 
+class CheckpointData;
+
 class RunH5Writer {
  public:
   // Creates (truncates) `path`; writes the root attributes. `wall_keys` are the HDF5-safe,
@@ -27,6 +29,15 @@ class RunH5Writer {
   void AppendSeries(const Simulation& sim);
   // Writes /bonds, /breakage, /walls, /timeseries, `frame_count`, `complete`; closes the file.
   void Finish(const Simulation& sim, int frame_count);
+
+  // Checkpoints (run_output_checkpoint.cc): Flush writes everything to disk; SaveState/Resume
+  // carry what is kept in memory. The resuming constructor opens an existing file for writing.
+  struct ResumeTag {};
+  RunH5Writer(const std::filesystem::path& path, ResumeTag, std::vector<std::string> wall_keys,
+              bool wall_meshes, std::size_t wall_count);
+  void Flush();
+  void SaveState(CheckpointData* out) const;
+  void RestoreState(const CheckpointData& in);
 
  private:
   XdmfMesh WriteWallMesh(const H5::Group& frame, const std::string& frame_name, int k,

@@ -11,6 +11,7 @@
 #include "hdf5_io.h"
 #include "partial_file.h"
 #include "run_h5_writer.h"
+#include "run_writer_csv.h"
 
 namespace bpm {
 namespace {
@@ -91,10 +92,6 @@ nlohmann::json ManifestForRun(const Manifest& manifest, const Simulation& sim) {
 }
 
 }  // namespace
-
-struct RunWriter::Csv {
-  PartialTextFile particles, walls, broken;
-};
 
 const std::vector<std::string>& RunOutputFileNames() {
   static const std::vector<std::string> names = {kManifest, kParticlesCsv, kWallsCsv, kBrokenCsv,

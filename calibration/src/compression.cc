@@ -7,6 +7,7 @@
 #include "bond_model/error.h"
 #include "bond_model/paper_defaults.h"
 #include "bond_model/simulation.h"
+#include "calibration/compression_checkpoint.h"
 
 namespace bpm {
 
@@ -59,6 +60,12 @@ double Interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
                                  const CompressionOptions& o, const CompressionProgress& progress) {
+  return RunCompression(block, bonds, o, progress, CheckpointOptions{});
+}
+
+CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
+                                 const CompressionOptions& o, const CompressionProgress& progress,
+                                 const CheckpointOptions& ckpt) {
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -111,10 +118,33 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   r.bonds_formed = static_cast<int>(block.bonds.size());
   const long long sample_steps =
       std::max<long long>(1, std::llround(o.sample_displacement / (v * so.dt)));
-  double travel_at_trigger = -1.0;
+  CompressionLoopState loop;
+  double& travel_at_trigger = loop.travel_at_trigger;
+  double& last_report = loop.last_report;
   const double real_speed = o.platen_speed;
-  double last_report = 0.0;
+  const std::string run_key = CompressionRunKey(block, bonds, o);
+  long long resumed_step = -1;
+  if (ckpt.resuming()) {
+    const CheckpointData c =
+        CheckpointData::Read(CheckpointFolder(ckpt.resume_dir).Latest() / "state.h5");
+    CheckRunKey(c, run_key);
+    sim.RestoreCheckpoint(c);
+    RestoreCompressionState(c, &r, &loop);
+    resumed_step = sim.step_count();
+  }
+  CheckpointFolder folder(ckpt.dir);
+  if (ckpt.enabled() && !ckpt.resuming()) folder.Clear();
   for (;;) {
+    // A checkpoint holds the state between two iterations of this loop.
+    if (ckpt.enabled() && sim.step_count() > 0 && sim.step_count() % ckpt.every_steps == 0 &&
+        sim.step_count() != resumed_step) {
+      CheckpointData c;
+      c.PutString("run.key", run_key);
+      sim.SaveCheckpoint(&c);
+      SaveCompressionState(r, loop, &c);
+      c.Write(folder.Begin(sim.step_count()) / "state.h5");
+      folder.Commit();
+    }
     sim.Step();
     if (sim.step_count() % sample_steps != 0) continue;
     const double travel = v * sim.time();

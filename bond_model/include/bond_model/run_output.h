@@ -57,6 +57,14 @@ class RunWriter {
   void Finish(const Simulation& sim,
               const nlohmann::json& summary_extra = nlohmann::json::object());
 
+  // Checkpoints (run_output_checkpoint.cc): SaveCheckpoint flushes every output and puts the
+  // writer's state under "writer.*" and a copy of run.h5.partial into `checkpoint_dir`. Resume
+  // replaces Begin for a run carried on from such a checkpoint: it cuts the .partial files of the
+  // out folder back to their size at the checkpoint and appends from there.
+  void SaveCheckpoint(CheckpointData* out, const std::filesystem::path& checkpoint_dir);
+  void Resume(const Simulation& sim, const CheckpointData& in,
+              const std::filesystem::path& checkpoint_dir);
+
   int frames_written() const { return static_cast<int>(frames_.size()); }
   double next_output_time() const { return next_time_; }
   const RunWriterOptions& options() const { return options_; }

@@ -17,6 +17,8 @@
 
 namespace bpm {
 
+class CheckpointData;
+
 // Scenes with fewer spheres than this run on one thread: for small systems the parallel regions
 // of a step cost more than they save.
 inline constexpr int kParallelMin = 512;
@@ -99,6 +101,13 @@ class Simulation {
   // Internal state for checkpoint/restart: contact histories keyed by pair.
   struct PairHistory { int i, j; ContactHistory h; };
   std::vector<PairHistory> ExportContactHistory() const;
+  // Checkpoint/restart (simulation_checkpoint.cc; format in docs/output.md). SaveCheckpoint first
+  // rebuilds the neighbour list (so a run that checkpoints rebuilds at the same steps whether or
+  // not it is resumed), then puts the whole dynamic state under "sim.*". RestoreCheckpoint takes
+  // a simulation built from the same inputs, not yet stepped, and makes it continue bitwise
+  // identically to the one that was saved.
+  void SaveCheckpoint(CheckpointData* out);
+  void RestoreCheckpoint(const CheckpointData& in);
 
  private:
   void Prepare();

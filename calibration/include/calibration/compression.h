@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bond_model/bond_law.h"
+#include "bond_model/checkpoint.h"
 #include "calibration/block.h"
 
 namespace bpm {
@@ -60,6 +61,14 @@ using CompressionProgress = std::function<void(double fraction, const Compressio
 CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
                                  const CompressionOptions& options,
                                  const CompressionProgress& progress = {});
+// The same, checkpointing every `checkpoint.every_steps` steps into `checkpoint.dir` and, when
+// `checkpoint.resume_dir` is set, carrying on from its latest checkpoint (which must come from
+// the same block, bond law and options): the result is bitwise identical to an uninterrupted
+// run's (docs/output.md, "Checkpoints").
+CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
+                                 const CompressionOptions& options,
+                                 const CompressionProgress& progress,
+                                 const CheckpointOptions& checkpoint);
 
 // RMS difference of two curves on force vs displacement, before the first curve's peak,
 // relative to its peak force; and the relative difference of the peaks.
