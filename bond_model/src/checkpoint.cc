@@ -20,7 +20,8 @@ void WriteStrings(const H5::Group& g, const std::string& name, const std::vector
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
   type.setCset(H5T_CSET_UTF8);
   const hsize_t n = v.size();
-  H5::DataSet ds = g.createDataSet(name, type, H5::DataSpace(1, &n));
+  H5::DataSet ds =
+      g.createDataSet(name, type, H5::DataSpace(1, &n), h5::TimelessDatasetProperties());
   std::vector<const char*> ptrs;
   for (const std::string& s : v) ptrs.push_back(s.c_str());
   if (!ptrs.empty()) ds.write(ptrs.data(), type);
@@ -135,12 +136,13 @@ void CheckpointData::Write(const std::filesystem::path& path) const {
       H5::H5File file(tmp.string(), H5F_ACC_TRUNC);
       h5::SetAttribute(file, "format", std::string(kFormat));
       h5::SetAttribute(file, "format_version", kFormatVersion);
-      H5::Group d = file.createGroup("/doubles"), i = file.createGroup("/ints"),
-                s = file.createGroup("/strings");
+      H5::Group d = h5::CreateGroup(file, "/doubles"), i = h5::CreateGroup(file, "/ints"),
+                s = h5::CreateGroup(file, "/strings");
       for (const auto& [k, v] : doubles_) h5::WriteDoubles(d, k, v);
       for (const auto& [k, v] : ints_) {
         const hsize_t n = v.size();
-        H5::DataSet ds = i.createDataSet(k, H5::PredType::NATIVE_LLONG, H5::DataSpace(1, &n));
+        H5::DataSet ds = i.createDataSet(k, H5::PredType::NATIVE_LLONG, H5::DataSpace(1, &n),
+                                          h5::TimelessDatasetProperties());
         if (n > 0) ds.write(v.data(), H5::PredType::NATIVE_LLONG);
       }
       for (const auto& [k, v] : strings_) WriteStrings(s, k, v);

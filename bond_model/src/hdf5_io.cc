@@ -36,7 +36,7 @@ void Write(const H5::Group& g, const std::string& name, const std::vector<T>& da
   if (Elements(dims) != data.size())
     throw Error(ErrorCategory::kInternal, "hdf5: shape of '" + name + "' does not match its data");
   H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
-  H5::DataSet ds = g.createDataSet(name, NativeType<T>(), space);
+  H5::DataSet ds = g.createDataSet(name, NativeType<T>(), space, TimelessDatasetProperties());
   if (!data.empty()) ds.write(data.data(), NativeType<T>());
 }
 
@@ -67,6 +67,24 @@ T ReadScalar(const H5::H5Object& obj, const std::string& name) {
 }  // namespace
 
 void QuietErrors() { H5::Exception::dontPrint(); }
+
+H5::DSetCreatPropList TimelessDatasetProperties() {
+  H5::DSetCreatPropList plist;
+  H5Pset_obj_track_times(plist.getId(), false);
+  return plist;
+}
+
+H5::Group CreateGroup(const H5::H5Location& parent, const std::string& name) {
+  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  const hid_t id = H5Gcreate2(parent.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (id < 0) throw H5::GroupIException("CreateGroup", "cannot create group " + name);
+  H5::Group g(id);
+  // The C++ wrapper may take its own reference to the id: keep exactly one, owned by g.
+  if (H5Iget_ref(id) > 1) H5Idec_ref(id);
+  return g;
+}
 
 void WriteDoubles(const H5::Group& g, const std::string& name, const std::vector<double>& data,
                   const std::vector<hsize_t>& dims) {

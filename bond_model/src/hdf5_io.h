@@ -17,6 +17,12 @@ namespace bpm::h5 {
 // callers as bpm::Error with a message of ours.
 void QuietErrors();
 
+// Object-creation property lists without modification times, so that the same data written at
+// another moment gives the same bytes (HDF5 stores times by default).
+H5::DSetCreatPropList TimelessDatasetProperties();
+// A group created without modification times (see above).
+H5::Group CreateGroup(const H5::H5Location& parent, const std::string& name);
+
 // A contiguous dataset of the given shape (product of dims == data.size()).
 void WriteDoubles(const H5::Group& g, const std::string& name, const std::vector<double>& data,
                   const std::vector<hsize_t>& dims);

@@ -54,14 +54,14 @@ RunH5Writer::RunH5Writer(const std::filesystem::path& path, const Simulation& si
   h5::SetAttribute(file_, "git_hash", std::string(kGitHash));
   h5::SetAttribute(file_, "dt", sim.options().dt);
   h5::SetAttribute(file_, "units", std::string(kUnitsNote));
-  file_.createGroup("/frames");
-  if (wall_meshes_) file_.createGroup("/walls");
+  h5::CreateGroup(file_, "/frames");
+  if (wall_meshes_) h5::CreateGroup(file_, "/walls");
   file_.flush(H5F_SCOPE_GLOBAL);
 }
 
 XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
   const std::string name = "/frames/" + FrameName(index);
-  H5::Group g = file_.createGroup(name);
+  H5::Group g = h5::CreateGroup(file_, name);
   h5::SetAttribute(g, "time", sim.time());
   h5::SetAttribute(g, "step", sim.step_count());
   const ActiveParticles a = GatherActive(sim.particles());
@@ -75,7 +75,7 @@ XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
   WriteVertexIndex(g, name, a.id.size());
   XdmfFrame frame{sim.time(), name, static_cast<long long>(a.id.size()), {}};
   if (wall_meshes_) {
-    H5::Group walls = g.createGroup("walls");
+    H5::Group walls = h5::CreateGroup(g, "walls");
     for (int k = 0; k < static_cast<int>(sim.walls().size()); ++k)
       if (sim.walls()[k].type == WallType::kMesh)
         frame.meshes.push_back(WriteWallMesh(walls, name, k, sim));
@@ -108,10 +108,10 @@ XdmfMesh RunH5Writer::WriteWallMesh(const H5::Group& frame_walls, const std::str
   const TriMesh& mesh = *wall.mesh;
   const std::string key = wall_keys_[k];
   const std::string group = frame_name + "/walls/" + key;
-  H5::Group g = frame_walls.createGroup(key);
+  H5::Group g = h5::CreateGroup(frame_walls, key);
   const std::string shared = "/walls/" + key;
   if (!file_.nameExists(shared)) {
-    H5::Group s = file_.createGroup(shared);
+    H5::Group s = h5::CreateGroup(file_, shared);
     std::vector<int> tris;
     for (const auto& t : mesh.triangles) tris.insert(tris.end(), t.begin(), t.end());
     h5::WriteInts(s, "triangles", tris, {mesh.triangles.size(), 3});
@@ -143,7 +143,7 @@ void RunH5Writer::AppendSeries(const Simulation& sim) {
 }
 
 void RunH5Writer::WriteBonds(const Simulation& sim) {
-  H5::Group g = file_.createGroup("/bonds");
+  H5::Group g = h5::CreateGroup(file_, "/bonds");
   std::vector<int> pairs;
   std::vector<double> radius, normal, twist;
   std::vector<std::uint8_t> broken;
@@ -167,7 +167,7 @@ void RunH5Writer::WriteBonds(const Simulation& sim) {
 }
 
 void RunH5Writer::WriteBreakage(const Simulation& sim) {
-  H5::Group g = file_.createGroup("/breakage");
+  H5::Group g = h5::CreateGroup(file_, "/breakage");
   std::vector<double> time, sigma, tau;
   std::vector<int> bond, i, j;
   std::vector<Vec3> position;
@@ -201,7 +201,7 @@ static std::vector<double> Flatten(const std::vector<Vec3>& v) {
 }
 
 void RunH5Writer::WriteWalls(const Simulation& sim) {
-  H5::Group g = wall_meshes_ ? file_.openGroup("/walls") : file_.createGroup("/walls");
+  H5::Group g = wall_meshes_ ? file_.openGroup("/walls") : h5::CreateGroup(file_, "/walls");
   std::vector<std::string> names;
   for (const Wall& w : sim.walls()) names.push_back(w.name);
   h5::SetAttribute(g, "names", names);
@@ -213,7 +213,7 @@ void RunH5Writer::WriteWalls(const Simulation& sim) {
 }
 
 void RunH5Writer::WriteTimeSeries() {
-  H5::Group g = file_.createGroup("/timeseries");
+  H5::Group g = h5::CreateGroup(file_, "/timeseries");
   h5::WriteDoubles(g, "time", time_);
   h5::WriteDoubles(g, "kinetic_energy", kinetic_energy_);
   h5::WriteDoubles(g, "bond_energy", bond_energy_);

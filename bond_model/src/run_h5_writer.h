@@ -36,6 +36,10 @@ class RunH5Writer {
   RunH5Writer(const std::filesystem::path& path, ResumeTag, std::vector<std::string> wall_keys,
               bool wall_meshes, std::size_t wall_count);
   void Flush();
+  // Close, then Open again for writing: from then on the library's state is what the file's
+  // bytes say, exactly as in a run resumed from a copy of those bytes.
+  void Close();
+  void Open(const std::filesystem::path& path);
   void SaveState(CheckpointData* out) const;
   void RestoreState(const CheckpointData& in);
 

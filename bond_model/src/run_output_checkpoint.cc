@@ -41,6 +41,11 @@ RunH5Writer::RunH5Writer(const std::filesystem::path& path, ResumeTag,
 
 void RunH5Writer::Flush() { file_.flush(H5F_SCOPE_GLOBAL); }
 
+void RunH5Writer::Close() { file_.close(); }
+void RunH5Writer::Open(const std::filesystem::path& path) {
+  file_.openFile(path.string(), H5F_ACC_RDWR);
+}
+
 void RunH5Writer::SaveState(CheckpointData* c) const {
   c->PutStrings("writer.h5.wall_keys", wall_keys_);
   c->PutStrings("writer.h5.static_wall_vertices", static_wall_vertices_);
@@ -118,9 +123,16 @@ void RunWriter::SaveCheckpoint(CheckpointData* c, const std::filesystem::path& c
   c->PutInts("writer.mesh.triangles", mt);
   c->PutInt("writer.hdf5", h5_ ? 1 : 0);
   if (h5_) {
-    H5Call(PartialPath(Path(kRunH5)), [&] { h5_->Flush(); });
+    // Closed, copied and reopened, in the uninterrupted run as in a resumed one (which opens
+    // the copy): HDF5 lays out what follows from the file's bytes alone, so both runs end with
+    // the same bytes.
     h5_->SaveState(c);
+    H5Call(PartialPath(Path(kRunH5)), [&] {
+      h5_->Flush();
+      h5_->Close();
+    });
     CopyFileOrThrow(PartialPath(Path(kRunH5)), checkpoint_dir / PartialPath(kRunH5));
+    H5Call(PartialPath(Path(kRunH5)), [&] { h5_->Open(PartialPath(Path(kRunH5))); });
   }
 }
 

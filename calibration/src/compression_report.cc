@@ -24,25 +24,43 @@ std::string CurveCsv(const CompressionResult& r) {
   return s.str();
 }
 
+// Without modification times: the same curve written at another moment gives the same bytes.
+H5::DSetCreatPropList Timeless() {
+  H5::DSetCreatPropList plist;
+  H5Pset_obj_track_times(plist.getId(), false);
+  return plist;
+}
+
+void CreateGroup(H5::H5File& f, const char* name) {
+  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  const hid_t id = H5Gcreate2(f.getId(), name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (id < 0) throw H5::GroupIException("CreateGroup", std::string("cannot create ") + name);
+  H5Gclose(id);
+}
+
 void WriteVector(H5::H5File& f, const std::string& name, const std::vector<double>& v) {
   const hsize_t n = v.size();
   H5::DataSpace space(1, &n);
-  f.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space).write(v.data(), H5::PredType::NATIVE_DOUBLE);
+  f.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, Timeless())
+      .write(v.data(), H5::PredType::NATIVE_DOUBLE);
 }
 
 void WriteRunH5(const std::filesystem::path& path, const Block& block, const CompressionResult& r) {
   WriteAtomically(path, [&](const std::filesystem::path& tmp) {
     try {
       H5::H5File f(tmp.string(), H5F_ACC_TRUNC);
-      f.createGroup("/curve");
+      CreateGroup(f, "/curve");
       WriteVector(f, "/curve/time_s", r.time_s);
       WriteVector(f, "/curve/displacement_m", r.displacement_m);
       WriteVector(f, "/curve/force_N", r.force_N);
-      f.createGroup("/block");
+      CreateGroup(f, "/block");
       std::vector<double> x;
       for (const Vec3& p : block.positions) x.insert(x.end(), {p.x(), p.y(), p.z()});
       hsize_t dims[2] = {static_cast<hsize_t>(block.size()), 3};
-      f.createDataSet("/block/positions", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims))
+      f.createDataSet("/block/positions", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims),
+                      Timeless())
           .write(x.data(), H5::PredType::NATIVE_DOUBLE);
       WriteVector(f, "/block/radii", block.radii);
     } catch (const H5::Exception& e) {

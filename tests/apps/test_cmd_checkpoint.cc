@@ -20,12 +20,12 @@ namespace {
 namespace fs = std::filesystem;
 using bpm::testing::ExpectSameFolder;
 
-// A bonded 4 x 4 x 4 stack on a floor, crushed by a descending platen while a paddle (an STL
+// A bonded 4 x 4 x 4 stack on a floor, crushed and sheared by a descending, sliding platen while a paddle (an STL
 // mesh) turns through the side of it: particle, bond, plane and mesh contacts, breakage, moving
 // walls, and automatic bond formation after the start.
 void WriteCrushScene(const fs::path& dir) {
   std::ofstream s(dir / "scene.toml");
-  s << "[simulation]\ndt = 1e-6\nduration = 0.06\noutput_interval = 0.004\n"
+  s << "[simulation]\ndt = 1e-6\nduration = 0.04\noutput_interval = 0.004\n"
        "gravity = [0.0, 0.0, -9.81]\nthreads = 1\n\n"
        "[[material]]\nname = \"urea\"\ndensity = 1320.0\nyoungs_modulus = 8.55e7\n"
        "poisson_ratio = 0.25\n\n"
@@ -43,12 +43,12 @@ void WriteCrushScene(const fs::path& dir) {
   s << "[[wall]]\ntype = \"plane\"\nname = \"floor\"\nmaterial = \"steel\"\n"
        "point = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n\n"
        "[[wall]]\ntype = \"plane\"\nname = \"platen\"\nmaterial = \"steel\"\n"
-       "point = [0.0, 0.0, 0.0082]\nnormal = [0.0, 0.0, -1.0]\nvelocity = [0.0, 0.0, -0.05]\n\n"
+       "point = [0.0, 0.0, 0.0082]\nnormal = [0.0, 0.0, -1.0]\nvelocity = [0.03, 0.0, -0.05]\n\n"
        "[[wall]]\ntype = \"mesh\"\nname = \"paddle\"\nmaterial = \"steel\"\nstl = \"paddle.stl\"\n"
        "rotation_axis = [0.0, 0.0, 1.0]\nrotation_point = [0.003, 0.003, 0.0]\nrpm = 60.0\n\n"
        "[bonds]\ncreation_time = 0.002\ncontact_radius_scale = 1.05\n"
        "normal_stiffness_per_area = 3e9\nshear_stiffness_per_area = 2e8\n"
-       "critical_normal_stress = 1e5\ncritical_shear_stress = 8e4\ndisk_scale = 0.8\n";
+       "critical_normal_stress = 2e4\ncritical_shear_stress = 1.5e4\ndisk_scale = 0.8\n";
   // The paddle: a vertical 4 mm x 8 mm plate (two triangles) at x = 8.5 .. 12.5 mm, sweeping
   // round the stack's centre.
   std::ofstream m(dir / "paddle.stl");
