@@ -98,6 +98,9 @@ void AddCompressCommand(CLI::App& app) {
     ck.dir = a->checkpoint_dir.empty() ? std::filesystem::path(a->out) / "checkpoint"
                                        : std::filesystem::path(a->checkpoint_dir);
     ck.resume_dir = a->resume;
+    if (ck.resuming())
+      std::cerr << "compress: resumed from "
+                << bpm::CheckpointFolder(ck.resume_dir).Latest().string() << "\n";
     const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report, ck);
     progress.Done();
     std::optional<bpm::CompressionResult> half;

@@ -3,7 +3,9 @@
 // (docs/discharge.md). Options may also come from a TOML/INI file given with --config (CLI11
 // config format: one `key = value` per long option name).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "bond_model/error.h"
 #include "command.h"
@@ -19,6 +21,8 @@ struct DischargeArgs {
   int blocks = 20, threads = 0, zones = 10, loose = 0;
   unsigned long long seed = 1;
   bool no_frames = false;
+  long long checkpoint_every = 0;
+  std::string checkpoint_dir, resume;
 };
 
 void RunDischargeCommand(const DischargeArgs& a) {
@@ -40,7 +44,19 @@ void RunDischargeCommand(const DischargeArgs& a) {
   o.seed = a.seed;
   o.out_dir = a.out;
   o.write_frames = !a.no_frames;
-  o.command_line = {bpmcal::CommandLine()};
+  // argv as separate words (as simulate records it), so that `bpmcal rerun` can replay it.
+  o.command_line = {"bpmcal"};
+  std::istringstream words(bpmcal::CommandLine());
+  for (std::string w; words >> w;) o.command_line.push_back(w);
+  o.bonds_file = a.bonds;
+  if (a.checkpoint_every < 0) bpm::ThrowInput("--checkpoint-every: expected >= 0 steps");
+  o.checkpoint.every_steps = a.checkpoint_every;
+  o.checkpoint.dir = a.checkpoint_dir.empty() ? std::filesystem::path(a.out) / "checkpoint"
+                                              : std::filesystem::path(a.checkpoint_dir);
+  o.checkpoint.resume_dir = a.resume;
+  if (o.checkpoint.resuming())
+    std::cerr << "discharge: resumed from "
+              << bpm::CheckpointFolder(o.checkpoint.resume_dir).Latest().string() << "\n";
   std::string why;
   if (!o.IsValid(&why)) bpm::ThrowInput("discharge: " + why);
   bpmcal::Progress progress("discharge");
@@ -84,6 +100,13 @@ void AddDischargeCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-frames", a->no_frames, "Skip run.h5/run.xdmf");
   sub->add_option("--out", a->out, "Run folder")->required();
+  sub->add_option("--checkpoint-every", a->checkpoint_every,
+                  "Write a checkpoint every N engine steps (0: never)");
+  sub->add_option("--checkpoint-dir", a->checkpoint_dir,
+                  "Checkpoint folder (default: OUT/checkpoint)");
+  sub->add_option("--resume", a->resume,
+                  "Carry on from the latest checkpoint in this folder (same inputs and options)")
+      ->check(CLI::ExistingDirectory);
   sub->callback([a] { RunDischargeCommand(*a); });
 }
 

@@ -10,6 +10,7 @@
 #include "bond_model/manifest.h"
 #include "bond_model/run_output.h"
 #include "bond_model/svg_plot.h"
+#include "discharge/discharge_checkpoint.h"
 #include "discharge/discharge_run.h"
 
 namespace bpm {
@@ -154,6 +155,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
       Manifest m;
       m.command_line = o.command_line;
       m.AddInput(o.block_file);
+      if (!o.bonds_file.empty()) m.AddInput(o.bonds_file);
       m.seed = o.seed;
       m.threads = o.threads;
       m.dt = o.dt;
@@ -163,18 +165,48 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
                       {"zones", o.zones.count}, {"zone_length_m", o.zones.length},
                       {"zone_start_m", o.zones.start}, {"block_drop_speed_m_per_s", o.block_drop_speed},
                       {"loose_granules", o.loose_granules}};
-      writer->Begin(sim, m);
+      if (!o.checkpoint.resuming()) writer->Begin(sim, m);
     }
   }
 
-  std::vector<std::uint8_t> state(s.spheres, 0);
+  DischargeLoopState loop;
+  loop.state.assign(s.spheres, 0);
+  loop.next_sample = o.output_interval;
+  std::vector<std::uint8_t>& state = loop.state;
+  double &torque_sum = loop.torque_sum, &interval_torque = loop.interval_torque,
+         &last_landed = loop.last_landed, &last_t = loop.last_t;
+  long long& interval_steps = loop.interval_steps;
+  double& next_sample = loop.next_sample;
   const Vec3 axis = sc.discharger.wheel_axis.normalized();
-  double torque_sum = 0.0, interval_torque = 0.0, last_landed = 0.0, last_t = 0.0;
-  long long interval_steps = 0;
-  double next_sample = o.output_interval;
   auto last_report = start;
   const long long total_steps = static_cast<long long>(std::ceil(o.duration / o.dt - 0.5));
+  const CheckpointOptions& ck = o.checkpoint;
+  const std::string run_key = ck.enabled() || ck.resuming() ? DischargeRunKey(o) : "";
+  long long resumed_step = -1;
+  if (ck.resuming()) {
+    const std::filesystem::path from = CheckpointFolder(ck.resume_dir).Latest();
+    const CheckpointData c = CheckpointData::Read(from / "state.h5");
+    CheckRunKey(c, run_key);
+    sim.RestoreCheckpoint(c);
+    RestoreDischargeState(c, &s, &loop);
+    if (writer) writer->Resume(sim, c, from);
+    resumed_step = sim.step_count();
+  }
+  CheckpointFolder folder(ck.dir);
+  if (ck.enabled() && !ck.resuming()) folder.Clear();
   while (sim.step_count() < total_steps) {
+    // A checkpoint holds the state between two iterations of this loop.
+    if (ck.enabled() && sim.step_count() > 0 && sim.step_count() % ck.every_steps == 0 &&
+        sim.step_count() != resumed_step) {
+      CheckpointData c;
+      c.PutString("run.key", run_key);
+      sim.SaveCheckpoint(&c);
+      SaveDischargeState(s, loop, &c);
+      const std::filesystem::path dir = folder.Begin(sim.step_count());
+      if (writer) writer->SaveCheckpoint(&c, dir);
+      c.Write(dir / "state.h5");
+      folder.Commit();
+    }
     sim.Step();
     TrackGround(o, sc, sim, &state, &s);
     const double tq = sim.wall_loads()[sc.wheel_wall].torque.dot(axis);

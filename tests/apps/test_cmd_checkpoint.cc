@@ -1,8 +1,9 @@
 // Checkpoint/restart through the executable: a run killed with SIGKILL at a random moment after
 // its first checkpoint and resumed with --resume ends with the same output files, byte for byte,
 // as the uninterrupted run. Excluded, and only these: summary.json's wall_time_s and
-// particle_steps_per_second (simulate) and wall_time_s (compress), which are wall-clock
-// measurements, and manifest.json's created_utc (the clock time of the start).
+// particle_steps_per_second (simulate), wall_time_s (compress, discharge; and discharge's copy
+// of its metrics, discharge/wall_seconds) and metrics.json's wall_seconds (discharge), which are
+// wall-clock measurements, and manifest.json's created_utc (the clock time of the start).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -117,10 +118,27 @@ void CopyBlock(const fs::path& dir) {
 
 TEST(CheckpointCompress, KilledAndResumedRunWritesTheSameFilesAsAnUninterruptedOne) {
   const std::string args =
-      "compress --block block.h5 --method accelerated --speed-factor 2000 "
-      "--max-displacement 0.25 --threads 1 --out out --checkpoint-every 1500";
+      "compress --block block.h5 --method accelerated --speed-factor 200 "
+      "--max-displacement 0.6 --threads 1 --out out --checkpoint-every 3000";
   KillResumeAndCompare("compress", args, args + " --resume out/checkpoint", "out", CopyBlock,
                        {{"summary.json", {"wall_time_s"}}});
+}
+
+void CopyBlockAndBonds(const fs::path& dir) {
+  CopyBlock(dir);
+  fs::copy_file(fs::path(BPMCAL_SOURCE_DIR) / "experiments_data" / "table1_bond_parameters.toml",
+                dir / "bonds.toml");
+}
+
+TEST(CheckpointDischarge, KilledAndResumedRunWritesTheSameFilesAsAnUninterruptedOne) {
+  const std::string args =
+      "discharge --bonds bonds.toml --block block.h5 --blocks 1 --duration 0.02 "
+      "--output-interval 0.002 --threads 1 --seed 5 --out out --checkpoint-every 1000";
+  KillResumeAndCompare("discharge", args, args + " --resume out/checkpoint", "out",
+                       CopyBlockAndBonds,
+                       {{"summary.json", {"wall_time_s", "discharge/wall_seconds"}},
+                        {"metrics.json", {"wall_seconds"}},
+                        {"manifest.json", {"created_utc"}}});
 }
 
 TEST(CheckpointResume, CheckpointOfAnotherSceneIsRefusedWithExitCode2) {

@@ -76,16 +76,23 @@ inline bool RunAndKill(const std::string& args, const std::filesystem::path& dir
   return Wait(pid) == -SIGKILL;
 }
 
-// JSON text with the given top-level keys removed (pretty-printed again).
+// JSON text with the given keys removed (pretty-printed again); "a/b" names key b of object a.
 inline std::string JsonWithout(const std::string& text, const std::set<std::string>& keys) {
   nlohmann::json j = nlohmann::json::parse(text);
-  for (const std::string& k : keys) j.erase(k);
+  for (const std::string& k : keys) {
+    const std::size_t slash = k.find('/');
+    if (slash == std::string::npos) {
+      j.erase(k);
+    } else if (j.contains(k.substr(0, slash))) {
+      j[k.substr(0, slash)].erase(k.substr(slash + 1));
+    }
+  }
   return j.dump(2);
 }
 
 // Every file of `ref` (recursively, but not under the folders in `skip_dirs`) exists in `other`
 // with the same bytes, and `other` has no other files. JSON files named in `json_skip` are
-// compared without the listed top-level keys.
+// compared without the listed keys.
 inline void ExpectSameFolder(
     const std::filesystem::path& ref, const std::filesystem::path& other,
     const std::set<std::string>& skip_dirs,

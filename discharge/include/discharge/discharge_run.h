@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bond_model/bond_law.h"
+#include "bond_model/checkpoint.h"
 #include "bond_model/simulation.h"
 #include "discharge/discharge_block_reader.h"
 #include "discharge/discharge_metrics.h"
@@ -47,6 +48,8 @@ struct DischargeOptions {
   std::filesystem::path out_dir;                       // run folder; empty: write nothing
   bool write_frames = true;                            // run.h5 / run.xdmf through RunWriter
   std::vector<std::string> command_line;               // echoed in the manifest
+  std::string bonds_file;                              // where `bonds` came from (manifest input)
+  CheckpointOptions checkpoint;                        // --checkpoint-every / --resume
   WheelOptions wheel;     // geometry (section and angle above override its fields)
   DischargerOptions discharger;
   // For tests and tools: called on the built scene before the first step (may move spheres).

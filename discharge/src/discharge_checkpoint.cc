@@ -1,0 +1,96 @@
+#include "discharge/discharge_checkpoint.h"
+
+#include "bond_model/sha256.h"
+
+namespace bpm {
+
+std::string DischargeRunKey(const DischargeOptions& o) {
+  const BondParameters& b = o.bonds;
+  const nlohmann::json j = {
+      {"block_sha256", Sha256File(o.block_file)},
+      {"bonds", {b.normal_stiffness_per_area, b.shear_stiffness_per_area, b.critical_normal_stress,
+                 b.critical_shear_stress, b.disk_radius, b.disk_scale, b.contact_radius,
+                 b.contact_radius_scale, b.creation_time}},
+      {"speed_rpm", o.speed_rpm},
+      {"section", static_cast<int>(o.section)},
+      {"rise_angle_deg", o.rise_angle_deg},
+      {"blocks", o.blocks},
+      {"duration", o.duration},
+      {"dt", o.dt},
+      {"ground_speed", o.ground_speed},
+      {"zones", {o.zones.count, o.zones.length, o.zones.start}},
+      {"seed", o.seed},
+      {"block_drop_speed", o.block_drop_speed},
+      {"loose_granules", o.loose_granules},
+      {"output_interval", o.output_interval},
+      {"write_frames", o.write_frames}};
+  return "discharge:" + Sha256Hex(j.dump());
+}
+
+void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& l,
+                        CheckpointData* c) {
+  c->PutInts("discharge.state", std::vector<long long>(l.state.begin(), l.state.end()));
+  c->PutDoubles("discharge.sums", {l.torque_sum, l.interval_torque, l.last_landed, l.last_t,
+                                   l.next_sample, s.landed_mass, s.removed_mass});
+  c->PutInt("discharge.interval_steps", l.interval_steps);
+  std::vector<double> lt, lc, lm;
+  for (const GroundLanding& g : s.landings) {
+    lt.push_back(g.time);
+    lc.push_back(g.coordinate);
+    lm.push_back(g.mass);
+  }
+  c->PutDoubles("discharge.landing.time", lt);
+  c->PutDoubles("discharge.landing.coordinate", lc);
+  c->PutDoubles("discharge.landing.mass", lm);
+  std::vector<double> st, sm, sf, sq;
+  std::vector<long long> sb;
+  for (const DischargeSample& x : s.samples) {
+    st.push_back(x.time);
+    sm.push_back(x.landed_mass);
+    sf.push_back(x.mass_flow);
+    sq.push_back(x.wheel_torque);
+    sb.push_back(x.broken_bonds);
+  }
+  c->PutDoubles("discharge.sample.time", st);
+  c->PutDoubles("discharge.sample.landed_mass", sm);
+  c->PutDoubles("discharge.sample.mass_flow", sf);
+  c->PutDoubles("discharge.sample.wheel_torque", sq);
+  c->PutInts("discharge.sample.broken_bonds", sb);
+}
+
+void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s, DischargeLoopState* l) {
+  const auto& state = c.Ints("discharge.state");
+  c.ExpectSize("discharge.state", state.size(), l->state.size());
+  for (std::size_t i = 0; i < state.size(); ++i) l->state[i] = static_cast<std::uint8_t>(state[i]);
+  const auto& sums = c.Doubles("discharge.sums");
+  c.ExpectSize("discharge.sums", sums.size(), 7);
+  l->torque_sum = sums[0];
+  l->interval_torque = sums[1];
+  l->last_landed = sums[2];
+  l->last_t = sums[3];
+  l->next_sample = sums[4];
+  s->landed_mass = sums[5];
+  s->removed_mass = sums[6];
+  l->interval_steps = c.Int("discharge.interval_steps");
+  const auto& lt = c.Doubles("discharge.landing.time");
+  const auto& lc = c.Doubles("discharge.landing.coordinate");
+  const auto& lm = c.Doubles("discharge.landing.mass");
+  c.ExpectSize("discharge.landing.coordinate", lc.size(), lt.size());
+  c.ExpectSize("discharge.landing.mass", lm.size(), lt.size());
+  s->landings.clear();
+  for (std::size_t k = 0; k < lt.size(); ++k) s->landings.push_back({lt[k], lc[k], lm[k]});
+  const auto& st = c.Doubles("discharge.sample.time");
+  const auto& sm = c.Doubles("discharge.sample.landed_mass");
+  const auto& sf = c.Doubles("discharge.sample.mass_flow");
+  const auto& sq = c.Doubles("discharge.sample.wheel_torque");
+  const auto& sb = c.Ints("discharge.sample.broken_bonds");
+  c.ExpectSize("discharge.sample.landed_mass", sm.size(), st.size());
+  c.ExpectSize("discharge.sample.mass_flow", sf.size(), st.size());
+  c.ExpectSize("discharge.sample.wheel_torque", sq.size(), st.size());
+  c.ExpectSize("discharge.sample.broken_bonds", sb.size(), st.size());
+  s->samples.clear();
+  for (std::size_t k = 0; k < st.size(); ++k)
+    s->samples.push_back({st[k], sm[k], sf[k], static_cast<int>(sb[k]), sq[k]});
+}
+
+}  // namespace bpm

@@ -1,0 +1,51 @@
+// bpmcal rerun MANIFEST: the manifest of a run is enough to run it again and get the same
+// numbers (every output file byte for byte, wall-clock fields aside); an input that changed
+// since is refused with exit code 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../support/cli_runner.h"
+#include "../support/kill_resume.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path SceneFolder(const std::string& name) {
+  const fs::path dir = bpm::testing::FreshDir("cmd_rerun_", name);
+  fs::copy_file(fs::path(BPMCAL_SOURCE_DIR) / "examples/02_bonded_pair/scene.toml",
+                dir / "scene.toml");
+  return dir;
+}
+
+TEST(Rerun, RerunFromTheManifestWritesTheSameFiles) {
+  const fs::path dir = SceneFolder("same");
+  double s = 0.0;
+  ASSERT_EQ(bpm::testing::RunToEnd("simulate scene.toml --out run", dir, "run", &s), 0)
+      << bpm::testing::ReadAll(dir / "log_run.txt");
+  ASSERT_EQ(bpm::testing::RunToEnd("rerun run/manifest.json --out again", dir, "rerun", &s), 0)
+      << bpm::testing::ReadAll(dir / "log_rerun.txt");
+  // The manifests differ in the output folder of the command line and the creation time only.
+  bpm::testing::ExpectSameFolder(
+      dir / "run", dir / "again", {},
+      {{"summary.json", {"wall_time_s", "particle_steps_per_second"}},
+       {"manifest.json", {"created_utc", "command_line"}}});
+  const std::string manifest = bpm::testing::ReadAll(dir / "again" / "manifest.json");
+  EXPECT_NE(manifest.find("\"again\""), std::string::npos) << manifest;
+}
+
+TEST(Rerun, ChangedInputIsRefusedWithExitCode2) {
+  const fs::path dir = SceneFolder("changed");
+  double s = 0.0;
+  ASSERT_EQ(bpm::testing::RunToEnd("simulate scene.toml --out run", dir, "run", &s), 0);
+  std::ofstream(dir / "scene.toml", std::ios::app) << "# edited\n";
+  EXPECT_EQ(bpm::testing::RunToEnd("rerun run/manifest.json --out again", dir, "rerun", &s), 2);
+  const std::string log = bpm::testing::ReadAll(dir / "log_rerun.txt");
+  EXPECT_NE(log.find("scene.toml has changed since the run"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "again"));
+}
+
+}  // namespace
