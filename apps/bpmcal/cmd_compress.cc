@@ -1,11 +1,15 @@
 // bpmcal compress: the texture-analyser compression test of a saved (or freshly built) block.
+#include <omp.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "bond_model/atomic_file.h"
 #include "bond_model/error.h"
+#include "bond_model/manifest.h"
 #include "bond_model/paper_defaults.h"
 #include "calibration/bond_file.h"
 #include "calibration/compression.h"
@@ -119,6 +123,25 @@ void AddCompressCommand(CLI::App& app) {
           ck2);
     }
     bpm::WriteCompressionOutputs(a->out, block, bonds, o, r, half);
+    // manifest.json: enough to rerun (bpmcal rerun). --resume is left out: it does not change
+    // the numbers, so a resumed run records the same manifest as an uninterrupted one.
+    bpm::Manifest m;
+    m.command_line.push_back("bpmcal");
+    std::istringstream words(bpmcal::CommandLine());
+    for (std::string w; words >> w;) {
+      if (w == "--resume") {
+        words >> w;
+        continue;
+      }
+      if (w.rfind("--resume=", 0) != 0) m.command_line.push_back(w);
+    }
+    for (const std::string& f : {a->config, a->bonds, a->block})
+      if (!f.empty()) m.AddInput(f);
+    m.seed = a->block.empty() ? a->seed : 0;
+    m.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+    m.dt = o.dt;
+    bpm::WriteTextAtomically(std::filesystem::path(a->out) / "manifest.json",
+                             bpm::ManifestToJson(m).dump(2) + "\n");
     if (!a->taxt_export.empty())
       bpm::WriteSyntheticTaxt(a->taxt_export, r, a->noise_g, a->noise_seed,
                               "bpmcal " + bpmcal::CommandLine());

@@ -121,7 +121,7 @@ TEST(CheckpointCompress, KilledAndResumedRunWritesTheSameFilesAsAnUninterruptedO
       "compress --block block.h5 --method accelerated --speed-factor 200 "
       "--max-displacement 0.6 --threads 1 --out out --checkpoint-every 3000";
   KillResumeAndCompare("compress", args, args + " --resume out/checkpoint", "out", CopyBlock,
-                       {{"summary.json", {"wall_time_s"}}});
+                       {{"summary.json", {"wall_time_s"}}, {"manifest.json", {"created_utc"}}});
 }
 
 void CopyBlockAndBonds(const fs::path& dir) {

@@ -1,6 +1,6 @@
-// bpmcal rerun MANIFEST: the manifest of a run is enough to run it again and get the same
-// numbers (every output file byte for byte, wall-clock fields aside); an input that changed
-// since is refused with exit code 2.
+// bpmcal rerun MANIFEST: the manifest of a run (simulate, compress) is enough to run it again and
+// get the same numbers (every output file byte for byte, wall-clock fields aside); an input that
+// changed since is refused with exit code 2.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,6 +35,23 @@ TEST(Rerun, RerunFromTheManifestWritesTheSameFiles) {
        {"manifest.json", {"created_utc", "command_line"}}});
   const std::string manifest = bpm::testing::ReadAll(dir / "again" / "manifest.json");
   EXPECT_NE(manifest.find("\"again\""), std::string::npos) << manifest;
+}
+
+TEST(Rerun, RerunOfACompressionFromItsManifestWritesTheSameFiles) {
+  const fs::path dir = bpm::testing::FreshDir("cmd_rerun_", "compress");
+  fs::copy_file(fs::path(BPMCAL_SOURCE_DIR) / "experiments_data" / "block_seed1.h5",
+                dir / "block.h5");
+  double s = 0.0;
+  ASSERT_EQ(bpm::testing::RunToEnd("compress --block block.h5 --method accelerated "
+                                   "--speed-factor 2000 --max-displacement 0.25 --out run",
+                                   dir, "run", &s),
+            0)
+      << bpm::testing::ReadAll(dir / "log_run.txt");
+  ASSERT_EQ(bpm::testing::RunToEnd("rerun run/manifest.json --out again", dir, "rerun", &s), 0)
+      << bpm::testing::ReadAll(dir / "log_rerun.txt");
+  bpm::testing::ExpectSameFolder(dir / "run", dir / "again", {},
+                                 {{"summary.json", {"wall_time_s"}},
+                                  {"manifest.json", {"created_utc", "command_line"}}});
 }
 
 TEST(Rerun, ChangedInputIsRefusedWithExitCode2) {
