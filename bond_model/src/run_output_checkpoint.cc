@@ -147,6 +147,16 @@ void RunWriter::Resume(const Simulation& sim, const CheckpointData& c,
   if ((c.Int("writer.hdf5") != 0) != options_.hdf5 ||
       (c.Int("writer.csv.particles") >= 0) != options_.particles_csv)
     ThrowInput(c.source() + ": the run's output options differ from the checkpoint's");
+  // A run killed inside Finish may have renamed some outputs already: they go back to their
+  // .partial names (the CSVs are then cut back like the others; run.h5 and run.xdmf are
+  // replaced).
+  for (const char* name : {"particles.csv", "walls.csv", "bonds_broken.csv"})
+    if (!std::filesystem::exists(PartialPath(Path(name))) && std::filesystem::exists(Path(name)))
+      RenameOrThrow(Path(name), PartialPath(Path(name)));
+  for (const char* name : {"run.h5", "run.xdmf"}) {
+    std::error_code ec;
+    std::filesystem::remove(Path(name), ec);
+  }
   breakage_written_ = static_cast<std::size_t>(c.Int("writer.breakage_written"));
   next_time_ = c.Double("writer.next_time");
   last_frame_step_ = c.Int("writer.last_frame_step");
