@@ -1,11 +1,15 @@
 // bpmcal compress: the texture-analyser compression test of a saved (or freshly built) block.
+#include <omp.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "bond_model/atomic_file.h"
 #include "bond_model/error.h"
+#include "bond_model/manifest.h"
 #include "bond_model/paper_defaults.h"
 #include "calibration/bond_file.h"
 #include "calibration/compression.h"
@@ -26,6 +30,8 @@ struct CompressArgs {
   std::string taxt_export;
   double noise_g = 0.0;
   std::uint64_t noise_seed = 1;
+  long long checkpoint_every = 0;
+  std::string checkpoint_dir, resume;
 };
 
 void AddCompressCommand(CLI::App& app) {
@@ -50,6 +56,13 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--noise-seed", a->noise_seed, "Export: noise seed");
   sub->add_option("--threads", a->threads, "OpenMP threads (0: default)");
   sub->add_option("--out", a->out, "Output folder")->required();
+  sub->add_option("--checkpoint-every", a->checkpoint_every,
+                  "Write a checkpoint every N engine steps (0: never)");
+  sub->add_option("--checkpoint-dir", a->checkpoint_dir,
+                  "Checkpoint folder (default: OUT/checkpoint)");
+  sub->add_option("--resume", a->resume,
+                  "Carry on from the latest checkpoint in this folder (same inputs and options)")
+      ->check(CLI::ExistingDirectory);
   sub->callback([a] {
     bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
                                                   : bpm::ReadCompressionConfig(a->config);
@@ -83,18 +96,52 @@ void AddCompressCommand(CLI::App& app) {
                     r.force_N.empty() ? 0.0 : r.force_N.back(), r.peak_force);
       progress.Update(f, msg);
     };
-    const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report);
+    if (a->checkpoint_every < 0) bpm::ThrowInput("--checkpoint-every: expected >= 0 steps");
+    bpm::CheckpointOptions ck;
+    ck.every_steps = a->checkpoint_every;
+    ck.dir = a->checkpoint_dir.empty() ? std::filesystem::path(a->out) / "checkpoint"
+                                       : std::filesystem::path(a->checkpoint_dir);
+    ck.resume_dir = a->resume;
+    if (ck.resuming())
+      std::cerr << "compress: resumed from "
+                << bpm::CheckpointFolder(ck.resume_dir).Latest().string() << "\n";
+    const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report, ck);
     progress.Done();
     std::optional<bpm::CompressionResult> half;
     if (a->rate_check && o.method == bpm::CompressionMethod::kAccelerated) {
       bpm::CompressionOptions o2 = o;
       o2.speed_factor = o.speed_factor / 2;
       bpmcal::Progress p2("compress (half speed)");
-      half = bpm::RunCompression(block, bonds, o2, [&](double f, const bpm::CompressionResult&) {
-        p2.Update(f, "");
-      });
+      // The half-speed run checkpoints into its own subfolder.
+      bpm::CheckpointOptions ck2 = ck;
+      ck2.dir = ck.dir / "half_speed";
+      ck2.resume_dir.clear();
+      if (ck.resuming() && std::filesystem::exists(ck.resume_dir / "half_speed" / "latest"))
+        ck2.resume_dir = ck.resume_dir / "half_speed";
+      half = bpm::RunCompression(
+          block, bonds, o2, [&](double f, const bpm::CompressionResult&) { p2.Update(f, ""); },
+          ck2);
     }
     bpm::WriteCompressionOutputs(a->out, block, bonds, o, r, half);
+    // manifest.json: enough to rerun (bpmcal rerun). --resume is left out: it does not change
+    // the numbers, so a resumed run records the same manifest as an uninterrupted one.
+    bpm::Manifest m;
+    m.command_line.push_back("bpmcal");
+    std::istringstream words(bpmcal::CommandLine());
+    for (std::string w; words >> w;) {
+      if (w == "--resume") {
+        words >> w;
+        continue;
+      }
+      if (w.rfind("--resume=", 0) != 0) m.command_line.push_back(w);
+    }
+    for (const std::string& f : {a->config, a->bonds, a->block})
+      if (!f.empty()) m.AddInput(f);
+    m.seed = a->block.empty() ? a->seed : 0;
+    m.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+    m.dt = o.dt;
+    bpm::WriteTextAtomically(std::filesystem::path(a->out) / "manifest.json",
+                             bpm::ManifestToJson(m).dump(2) + "\n");
     if (!a->taxt_export.empty())
       bpm::WriteSyntheticTaxt(a->taxt_export, r, a->noise_g, a->noise_seed,
                               "bpmcal " + bpmcal::CommandLine());
