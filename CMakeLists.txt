@@ -13,6 +13,9 @@ endif()
 option(BPMCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BPMCAL_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(BPMCAL_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+# Opt-in: compile the engine for this machine's CPU (AVX2 etc.). Not portable to older CPUs;
+# -ffp-contract=off keeps results bitwise identical to the default build (no FMA contraction).
+option(BPMCAL_NATIVE "Compile the DEM engine with -march=native (binaries for this CPU only)" OFF)
 
 # Warnings for our own targets only (see bpmcal_target_defaults).
 function(bpmcal_target_defaults target)

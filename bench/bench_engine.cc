@@ -204,6 +204,23 @@ double CentreZ(const bpm::Simulation& sim) {
   return p.size() ? z / p.size() : 0.0;
 }
 
+// FNV-1a over the bytes of every position, velocity and angular velocity: equal hashes mean a
+// bitwise-identical state (compares engine builds, e.g. before and after an optimisation).
+unsigned long long StateHash(const bpm::Simulation& sim) {
+  const auto& p = sim.particles();
+  unsigned long long h = 1469598103934665603ull;
+  auto mix = [&](const std::vector<Vec3>& a) {
+    for (const Vec3& v : a) {
+      const unsigned char* b = reinterpret_cast<const unsigned char*>(v.data());
+      for (std::size_t k = 0; k < 3 * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+    }
+  };
+  mix(p.x);
+  mix(p.v);
+  mix(p.w);
+  return h;
+}
+
 struct Figures {
   double seconds = 0.0;      // wall
   double cpu_seconds = 0.0;  // CPU time of the process, all threads (robust to a loaded machine)
@@ -240,10 +257,11 @@ Figures TimeRun(const std::string& name, bpm::Simulation* sim, long long steps, 
       sim->broken_bond_count(), CentreZ(*sim), sim->kinetic_energy());
   std::printf(
       "RESULT case=%s n=%d threads=%d steps=%lld seconds=%.6f cpu_seconds=%.6f psps=%.6e builds=%lld "
-      "contacts=%d pairs=%zu zcm=%.6e ke=%.6e\n",
+      "contacts=%d pairs=%zu zcm=%.6e ke=%.6e state=%016llx\n",
       name.c_str(), sim->particles().size(), threads, steps, f.seconds, f.cpu_seconds, f.psps,
       builds,
-      sim->contact_count(), sim->neighbor_pairs(), CentreZ(*sim), sim->kinetic_energy());
+      sim->contact_count(), sim->neighbor_pairs(), CentreZ(*sim), sim->kinetic_energy(),
+      StateHash(*sim));
   std::fflush(stdout);
   return f;
 }

@@ -10,3 +10,10 @@ target_link_libraries(bpm_bond_model PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
   PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 bpmcal_target_defaults(bpm_bond_model)
+# errno is never read after a math call: sqrt inlines to one instruction (results unchanged).
+target_compile_options(bpm_bond_model PRIVATE -fno-math-errno)
+if(BPMCAL_NATIVE)
+  # Eigen's alignment as in the other (SSE2) targets, so that types shared with them keep one ABI.
+  target_compile_options(bpm_bond_model PRIVATE -march=native -ffp-contract=off)
+  target_compile_definitions(bpm_bond_model PRIVATE EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+endif()

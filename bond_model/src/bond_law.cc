@@ -15,19 +15,49 @@ BondSection::BondSection(double r_b)
       polar_moment(M_PI * r_b * r_b * r_b * r_b / 2.0),
       moment_of_inertia(M_PI * r_b * r_b * r_b * r_b / 4.0) {}
 
+namespace {
+
+// One Rodrigues rotation v -> v c + axis x v s + axis (axis . v)(1 - c), set up once and applied
+// to several vectors (the bond's shear force and bending moment turn together).
+struct Rodrigues {
+  bool identity = true;
+  Vec3 axis = Vec3::Zero();
+  double c = 1.0, s = 0.0;
+
+  static Rodrigues About(const Vec3& n, double angle) {
+    Rodrigues r;
+    if (angle == 0.0) return r;
+    r.identity = false;
+    r.axis = n;
+    r.c = std::cos(angle);
+    r.s = std::sin(angle);
+    return r;
+  }
+  static Rodrigues FromTo(const Vec3& a, const Vec3& b) {
+    Rodrigues r;
+    const Vec3 k = a.cross(b);
+    const double s = k.norm();    // sin of the angle
+    if (s < 1e-300) return r;     // same direction (antiparallel cannot happen in one step)
+    r.identity = false;
+    r.c = a.dot(b);               // cos of the angle
+    r.s = s;
+    r.axis = k / s;
+    return r;
+  }
+  Vec3 operator()(const Vec3& v) const {
+    if (identity) return v;
+    return v * c + axis.cross(v) * s + axis * (axis.dot(v)) * (1.0 - c);
+  }
+};
+
+}  // namespace
+
 Vec3 RotateAbout(const Vec3& v, const Vec3& n, double angle) {
-  if (angle == 0.0) return v;
-  const double c = std::cos(angle), s = std::sin(angle);
-  return v * c + n.cross(v) * s + n * (n.dot(v)) * (1.0 - c);
+  return Rodrigues::About(n, angle)(v);
 }
 
 Vec3 RotateFromTo(const Vec3& v, const Vec3& a, const Vec3& b) {
-  const Vec3 k = a.cross(b);
-  const double s = k.norm();      // sin of the angle
-  const double c = a.dot(b);      // cos of the angle
-  if (s < 1e-300) return v;       // same direction (antiparallel cannot happen in one step)
-  const Vec3 axis = k / s;
-  return v * c + axis.cross(v) * s + axis * (axis.dot(v)) * (1.0 - c);
+  return Rodrigues::FromTo(a, b)(v);
 }
 
 BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b) {
@@ -54,8 +84,9 @@ BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b
   // Turn the stored tangential vectors with the bond: tilt of the axis, then the mean spin about
   // it, so that a rigidly rotating pair builds no stress (physics.md §3).
   const double spin = 0.5 * (in.w_i + in.w_j).dot(n) * in.dt;
-  b->shear_force = RotateAbout(RotateFromTo(b->shear_force, b->axis, n), n, spin);
-  b->bending_moment = RotateAbout(RotateFromTo(b->bending_moment, b->axis, n), n, spin);
+  const Rodrigues tilt = Rodrigues::FromTo(b->axis, n), turn = Rodrigues::About(n, spin);
+  b->shear_force = turn(tilt(b->shear_force));
+  b->bending_moment = turn(tilt(b->bending_moment));
   b->shear_force -= b->shear_force.dot(n) * n;
   b->bending_moment -= b->bending_moment.dot(n) * n;
   b->axis = n;

@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -173,31 +174,36 @@ void Simulation::Step() {
   if (!prepared_) Prepare();
   const double dt = options_.dt;
   const int n = p_.size();
-#pragma omp parallel for if (Parallel()) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (!p_.active[i] || p_.fixed[i]) continue;
-    p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * p_.f[i];
-    p_.w[i] += (0.5 * dt * p_.inv_inertia[i]) * p_.tq[i];
-    p_.x[i] += dt * p_.v[i];
+  // First half kick and drift, fused with the largest displacement since the last list build
+  // (what NeedRebuild measures): one pass over the particles.
+  auto kick_drift = [&](int i) {  // returns the squared displacement since the list build
+    if (!p_.active[i]) return 0.0;
+    if (!p_.fixed[i]) {
+      p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * p_.f[i];
+      p_.w[i] += (0.5 * dt * p_.inv_inertia[i]) * p_.tq[i];
+      p_.x[i] += dt * p_.v[i];
+    }
+    return (p_.x[i] - x_at_build_[i]).squaredNorm();
+  };
+  double dmax2 = 0.0;
+  if (Parallel()) {
+#pragma omp parallel for schedule(static) reduction(max : dmax2)
+    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
+  } else {
+    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
   }
   time_ += dt;
   ++steps_;
+  bool rebuilt = false;
   if (options_.auto_bond && !bonds_formed_ && time_ >= options_.bonds.creation_time) {
     FormBonds();
     bonds_formed_ = true;
-    Prepare();  // rebuilds the bond adjacency; forces of this step are computed below
+    Prepare();  // rebuilds the list and the bond adjacency; forces of this step are computed below
+    rebuilt = true;
   }
-  if (NeedRebuild()) BuildNeighbors();
-  ComputeForces(dt);
-  int bad = -1;
-#pragma omp parallel for if (Parallel()) schedule(static) reduction(max : bad)
-  for (int i = 0; i < n; ++i) {
-    if (!p_.active[i] || p_.fixed[i]) continue;
-    p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * p_.f[i];
-    p_.w[i] += (0.5 * dt * p_.inv_inertia[i]) * p_.tq[i];
-    if (!p_.x[i].allFinite() || !p_.v[i].allFinite() || !p_.w[i].allFinite())
-      bad = std::max(bad, i);
-  }
+  if (!rebuilt && NeedRebuild(dmax2)) BuildNeighbors();
+  // Forces, then the second half kick and the finite check in the same parallel region.
+  const int bad = ForcePass(dt, /*kick=*/true);
   if (bad >= 0) BlowUp(bad, "a non-finite position or velocity");
 }
 

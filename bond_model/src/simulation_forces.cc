@@ -13,11 +13,78 @@
 
 namespace bpm {
 
-void Simulation::ComputeForces(double dt) {
-  ComputePairForces(dt);
-  ComputeBondForces(dt);
-  ComputeWallForces(dt);
-  GatherForces();
+void Simulation::ComputeForces(double dt) { ForcePass(dt, /*kick=*/false); }
+
+int Simulation::ForcePass(double dt, bool kick) {
+  const int n = p_.size();
+  const int nb = static_cast<int>(bonds_.size());
+  if (static_cast<int>(bond_f_.size()) != nb) {
+    bond_f_.assign(nb, Vec3::Zero());
+    bond_ti_.assign(nb, Vec3::Zero());
+    bond_tj_.assign(nb, Vec3::Zero());
+  }
+  // Failures of this step, per bond (kept between steps: no allocation in the step loop).
+  bond_failed_.resize(nb);
+  bond_broke_.assign(nb, 0);
+  if (static_cast<int>(wall_nslots_.size()) != n) {
+    wall_slots_.resize(static_cast<std::size_t>(n) * kWallSlots);
+    wall_nslots_.resize(n, 0);
+  }
+  wall_f_.resize(n);  // zeroed per particle by the wall pass
+  wall_t_.resize(n);
+  // Wall poses at this time, once per step.
+  const int nw = static_cast<int>(walls_.size());
+  wall_pose_.resize(nw);
+  for (int w = 0; w < nw; ++w) {
+    const Wall& wall = walls_[w];
+    WallPose& q = wall_pose_[w];
+    q.rot = wall.Rotation(time_);
+    q.plane_p = wall.PlanePoint(time_);
+    q.plane_n = wall.PlaneNormal(time_);
+    q.centre = wall.motion.rotation_point + wall.Translation(time_);
+    q.omega = wall.AngularVelocity(time_);
+    // Wall::VelocityAt(x, t) = moving ? velocity + omega x (x - centre) [+ R surface] : rest.
+    q.moving = !(time_ < wall.motion.start_time);
+    q.rest_velocity = wall.type == WallType::kPlane ? wall.surface_velocity : Vec3::Zero();
+    q.has_surface = wall.type == WallType::kPlane;
+    q.surface = q.rot * wall.surface_velocity;
+    q.velocity = wall.motion.velocity;
+  }
+  contacts_ = 0;
+  wall_overflow_ = false;
+  int bad = -1;
+  // Pairs and bonds write their own slots (no barrier between them); the wall pass ends with a
+  // barrier, after which every thread sees the same blow-up state and gathers.
+  auto body = [&] {
+    ComputePairForces(dt);
+    ComputeBondForces(dt);
+    ComputeWallForces(dt);
+    GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, &bad);
+  };
+  if (Parallel()) {
+#pragma omp parallel
+    body();
+  } else {
+    body();
+  }
+  for (int b = 0; b < nb; ++b)
+    if (bond_broke_[b]) {
+      const BondOutput& f = bond_failed_[b];
+      breakage_.push_back({time_, b, bonds_[b].i, bonds_[b].j, f.contact_point, f.failure,
+                           f.sigma, f.tau});
+    }
+  // Wall loads, summed in particle order.
+  for (auto& l : wall_loads_) l = WallLoad{};
+  if (nw > 0)
+    for (int i = 0; i < n; ++i)
+      for (int s = 0; s < wall_nslots_[i]; ++s) {
+        const WallSlot& slot = wall_slots_[static_cast<std::size_t>(i) * kWallSlots + s];
+        wall_loads_[slot.wall].force += slot.force_on_wall;
+        wall_loads_[slot.wall].torque += slot.torque_on_wall;
+      }
+  if (wall_overflow_)
+    ThrowSimulation("a particle touches more than 8 wall features at t = " +
+                    std::to_string(time_) + " s: mesh too fine for the spheres?");
   if (blow_i_ >= 0) {
     std::ostringstream s;
     s << "an overlap of " << blow_ratio_ << " x the smaller radius (limit "
@@ -27,6 +94,7 @@ void Simulation::ComputeForces(double dt) {
     blow_i_ = -1;
     BlowUp(i, s.str());
   }
+  return bad;
 }
 
 void Simulation::CheckOverlap(int i, int j, double overlap) const {
@@ -42,10 +110,12 @@ void Simulation::CheckOverlap(int i, int j, double overlap) const {
   }
 }
 
+// The passes below are orphaned work-sharing loops: inside ForcePass's parallel region they split
+// their loop over the team, outside one (serial scenes) they run on the calling thread.
 void Simulation::ComputePairForces(double dt) {
   const int np = static_cast<int>(pair_i_.size());
   int contacts = 0;
-#pragma omp parallel for if (Parallel()) schedule(static) reduction(+ : contacts)
+#pragma omp for schedule(static) nowait
   for (int k = 0; k < np; ++k) {
     const int i = pair_i_[k], j = pair_j_[k];
     const Vec3 d = p_.x[j] - p_.x[i];
@@ -85,24 +155,14 @@ void Simulation::ComputePairForces(double dt) {
     pair_tj_[k] = out.torque_on_j;
     ++contacts;
   }
-  contacts_ = contacts;
+#pragma omp atomic
+  contacts_ += contacts;
 }
 
 void Simulation::ComputeBondForces(double dt) {
   const int nb = static_cast<int>(bonds_.size());
-  if (nb == 0) return;
-  if (static_cast<int>(bond_f_.size()) != nb) {
-    bond_f_.assign(nb, Vec3::Zero());
-    bond_ti_.assign(nb, Vec3::Zero());
-    bond_tj_.assign(nb, Vec3::Zero());
-  }
-  // Failures of this step, per bond (kept between steps: no allocation in the step loop).
-  std::vector<BondOutput>& failed = bond_failed_;
-  std::vector<std::uint8_t>& broke = bond_broke_;
-  failed.resize(nb);
-  broke.assign(nb, 0);
   const BondParameters& bp = options_.bonds;
-#pragma omp parallel for if (Parallel()) schedule(static)
+#pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     BondState& s = bonds_[b];
     if (s.broken || !p_.active[s.i] || !p_.active[s.j]) {
@@ -118,14 +178,10 @@ void Simulation::ComputeBondForces(double dt) {
     bond_ti_[b] = out.torque_on_i;
     bond_tj_[b] = out.torque_on_j;
     if (out.failure != BondFailure::kNone) {
-      broke[b] = 1;
-      failed[b] = out;
+      bond_broke_[b] = 1;
+      bond_failed_[b] = out;
     }
   }
-  for (int b = 0; b < nb; ++b)
-    if (broke[b])
-      breakage_.push_back({time_, b, bonds_[b].i, bonds_[b].j, failed[b].contact_point,
-                           failed[b].failure, failed[b].sigma, failed[b].tau});
 }
 
 namespace {
@@ -159,142 +215,142 @@ bool SharesFeature(const TriMesh& m, const MeshHit& h, int other_tri) {
 
 void Simulation::ComputeWallForces(double dt) {
   const int n = p_.size();
-  if (static_cast<int>(wall_nslots_.size()) != n) {
-    wall_slots_.resize(static_cast<std::size_t>(n) * kWallSlots);
-    wall_nslots_.resize(n, 0);
-  }
-  wall_f_.assign(n, Vec3::Zero());
-  wall_t_.assign(n, Vec3::Zero());
   const int nw = static_cast<int>(walls_.size());
-  if (nw == 0) return;
-  // Wall poses at this time, once per step.
-  std::vector<Mat3> rot(nw);
-  std::vector<Vec3> plane_p(nw), plane_n(nw), centre(nw), omega(nw);
-  for (int w = 0; w < nw; ++w) {
-    rot[w] = walls_[w].Rotation(time_);
-    plane_p[w] = walls_[w].PlanePoint(time_);
-    plane_n[w] = walls_[w].PlaneNormal(time_);
-    centre[w] = walls_[w].motion.rotation_point + walls_[w].Translation(time_);
-    omega[w] = walls_[w].AngularVelocity(time_);
-  }
-  bool overflow = false;
-#pragma omp parallel if (Parallel())
-  {
-    std::vector<MeshHit> hits;
-    WallSlot fresh[kWallSlots];
-#pragma omp for schedule(static) reduction(|| : overflow)
-    for (int i = 0; i < n; ++i) {
-      WallSlot* slots = &wall_slots_[static_cast<std::size_t>(i) * kWallSlots];
-      int nfresh = 0;
-      if (!p_.active[i] || p_.fixed[i]) {
-        wall_nslots_[i] = 0;
-        continue;
-      }
-      const Vec3 xi = p_.x[i];
-      const double ri = p_.radius[i];
-      // Candidate contacts: (wall, tri, unit normal i->wall in world, overlap).
-      hits.clear();
-      for (int w = 0; w < nw; ++w) {
-        if (walls_[w].type != WallType::kPlane) continue;
-        const double dist = (xi - plane_p[w]).dot(plane_n[w]);
-        if (dist < ri) hits.push_back({w, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
-      }
-      for (int q = tri_start_[i]; q < tri_start_[i + 1]; ++q) {
-        const auto [w, t] = tri_[q];
-        const Wall& wall = walls_[w];
-        const TriMesh& m = *wall.mesh;
-        const Vec3 xb = rot[w].transpose() * (xi - centre[w]) + wall.motion.rotation_point;
-        const ClosestPoint cp =
-            ClosestPointOnTriangle(xb, m.Vertex(t, 0), m.Vertex(t, 1), m.Vertex(t, 2));
-        const double dist = (xb - cp.point).norm();
-        if (dist < ri && dist > 0.0) hits.push_back({w, t, cp.feature, cp.point, dist});
-      }
-      // Faces first, then edges/vertices, each by distance: the dedup below keeps the best.
+  const WallPose* pose = wall_pose_.data();
+  std::vector<MeshHit> hits;  // per thread; grows only when a sphere touches several features
+  hits.reserve(kWallSlots);
+  WallSlot fresh[kWallSlots];
+#pragma omp for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    wall_f_[i].setZero();
+    wall_t_[i].setZero();
+    if (!p_.active[i] || p_.fixed[i] || nw == 0) {
+      wall_nslots_[i] = 0;
+      continue;
+    }
+    WallSlot* slots = &wall_slots_[static_cast<std::size_t>(i) * kWallSlots];
+    int nfresh = 0;
+    const Vec3 xi = p_.x[i];
+    const double ri = p_.radius[i];
+    // Candidate contacts: (wall, tri, unit normal i->wall in world, overlap).
+    hits.clear();
+    for (int w = 0; w < nw; ++w) {
+      if (walls_[w].type != WallType::kPlane) continue;
+      const double dist = (xi - pose[w].plane_p).dot(pose[w].plane_n);
+      if (dist < ri) hits.push_back({w, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
+    }
+    const bool no_mesh = tri_start_[i] == tri_start_[i + 1];
+    if (hits.empty() && no_mesh) {  // the common case: free flight, away from every wall
+      wall_nslots_[i] = 0;
+      continue;
+    }
+    for (int q = tri_start_[i]; q < tri_start_[i + 1]; ++q) {
+      const auto [w, t] = tri_[q];
+      const Wall& wall = walls_[w];
+      const TriMesh& m = *wall.mesh;
+      const Vec3 xb = pose[w].rot.transpose() * (xi - pose[w].centre) + wall.motion.rotation_point;
+      const ClosestPoint cp =
+          ClosestPointOnTriangle(xb, m.Vertex(t, 0), m.Vertex(t, 1), m.Vertex(t, 2));
+      const double dist = (xb - cp.point).norm();
+      if (dist < ri && dist > 0.0) hits.push_back({w, t, cp.feature, cp.point, dist});
+    }
+    // Faces first, then edges/vertices, each by distance: the dedup below keeps the best.
+    if (hits.size() > 1)
       std::stable_sort(hits.begin(), hits.end(), [](const MeshHit& a, const MeshHit& b) {
         const bool fa = a.feature == TriangleFeature::kFace, fb = b.feature == TriangleFeature::kFace;
         if (fa != fb) return fa;
         return a.dist < b.dist;
       });
-      auto xb_of = [&](int w) {
-        return Vec3(rot[w].transpose() * (xi - centre[w]) + walls_[w].motion.rotation_point);
-      };
-      int accepted[kWallSlots * 4];
-      int nacc = 0;
-      for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
-        const MeshHit& hit = hits[h];
-        bool dup = false;
-        if (hit.tri >= 0) {
-          for (int a = 0; a < nacc && !dup; ++a) {
-            const MeshHit& o = hits[accepted[a]];
-            if (o.wall != hit.wall || o.tri < 0) continue;
-            if ((o.point_body - hit.point_body).squaredNorm() < 1e-24) dup = true;
-            else if (hit.feature != TriangleFeature::kFace && o.feature == TriangleFeature::kFace &&
-                     (SharesFeature(*walls_[hit.wall].mesh, hit, o.tri) ||
-                      // an edge/vertex in or behind the plane of an accepted face (flat fans)
-                      (hit.point_body - o.point_body).dot(xb_of(hit.wall) - o.point_body) <=
-                          1e-9 * o.dist * o.dist))
-              dup = true;
-          }
+    auto xb_of = [&](int w) {
+      return Vec3(pose[w].rot.transpose() * (xi - pose[w].centre) + walls_[w].motion.rotation_point);
+    };
+    int accepted[kWallSlots * 4];
+    int nacc = 0;
+    for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
+      const MeshHit& hit = hits[h];
+      bool dup = false;
+      if (hit.tri >= 0) {
+        for (int a = 0; a < nacc && !dup; ++a) {
+          const MeshHit& o = hits[accepted[a]];
+          if (o.wall != hit.wall || o.tri < 0) continue;
+          if ((o.point_body - hit.point_body).squaredNorm() < 1e-24) dup = true;
+          else if (hit.feature != TriangleFeature::kFace && o.feature == TriangleFeature::kFace &&
+                   (SharesFeature(*walls_[hit.wall].mesh, hit, o.tri) ||
+                    // an edge/vertex in or behind the plane of an accepted face (flat fans)
+                    (hit.point_body - o.point_body).dot(xb_of(hit.wall) - o.point_body) <=
+                        1e-9 * o.dist * o.dist))
+            dup = true;
         }
-        if (dup) continue;
-        if (nacc == kWallSlots) {
-          overflow = true;
+      }
+      if (dup) continue;
+      if (nacc == kWallSlots) {
+#pragma omp atomic write
+        wall_overflow_ = true;  // read by every thread after the loop's barrier
+        break;
+      }
+      accepted[nacc++] = h;
+    }
+    for (int a = 0; a < nacc; ++a) {
+      const MeshHit& hit = hits[accepted[a]];
+      const int w = hit.wall;
+      const WallPose& q = pose[w];
+      Vec3 nrm;  // from the particle towards the wall
+      if (hit.tri < 0) {
+        nrm = -q.plane_n;
+      } else {
+        const Vec3 xb = q.rot.transpose() * (xi - q.centre) + walls_[w].motion.rotation_point;
+        nrm = q.rot * ((hit.point_body - xb) / hit.dist);
+      }
+      const double overlap = ri - hit.dist;
+      CheckOverlap(i, -1, overlap);
+      ContactInput in;
+      in.normal = nrm;
+      in.overlap = overlap;
+      in.arm_i = ri - 0.5 * overlap;
+      in.arm_j = 0.0;
+      in.r_star = ri;
+      in.m_star = p_.mass[i];
+      const Vec3 xc = xi + in.arm_i * nrm;
+      in.v_rel = q.VelocityAt(xc) -
+                 (p_.v[i] + p_.w[i].cross(in.arm_i * nrm));
+      in.omega_i = p_.w[i];
+      in.omega_j = q.omega;
+      in.dt = dt;
+      WallSlot& s = fresh[nfresh++];
+      s.wall = w;
+      s.tri = hit.tri;
+      s.h = ContactHistory{};
+      for (int o = 0; o < wall_nslots_[i]; ++o)
+        if (slots[o].wall == w && slots[o].tri == hit.tri) {
+          s.h = slots[o].h;
           break;
         }
-        accepted[nacc++] = h;
-      }
-      for (int a = 0; a < nacc; ++a) {
-        const MeshHit& hit = hits[accepted[a]];
-        const int w = hit.wall;
-        Vec3 nrm;  // from the particle towards the wall
-        if (hit.tri < 0) {
-          nrm = -plane_n[w];
-        } else {
-          const Vec3 xb = rot[w].transpose() * (xi - centre[w]) + walls_[w].motion.rotation_point;
-          nrm = rot[w] * ((hit.point_body - xb) / hit.dist);
-        }
-        const double overlap = ri - hit.dist;
-        CheckOverlap(i, -1, overlap);
-        ContactInput in;
-        in.normal = nrm;
-        in.overlap = overlap;
-        in.arm_i = ri - 0.5 * overlap;
-        in.arm_j = 0.0;
-        in.r_star = ri;
-        in.m_star = p_.mass[i];
-        const Vec3 xc = xi + in.arm_i * nrm;
-        in.v_rel = walls_[w].VelocityAt(xc, time_) - (p_.v[i] + p_.w[i].cross(in.arm_i * nrm));
-        in.omega_i = p_.w[i];
-        in.omega_j = omega[w];
-        in.dt = dt;
-        WallSlot& s = fresh[nfresh++];
-        s.wall = w;
-        s.tri = hit.tri;
-        s.h = ContactHistory{};
-        for (int o = 0; o < wall_nslots_[i]; ++o)
-          if (slots[o].wall == w && slots[o].tri == hit.tri) {
-            s.h = slots[o].h;
-            break;
-          }
-        const PairCoefficients& c = materials_.pair(p_.material[i], walls_[w].material);
-        const ContactOutput out = ComputeContact(c, in, &s.h, options_.contact);
-        s.force_on_wall = out.force_on_j;
-        s.torque_on_wall = (xc - centre[w]).cross(out.force_on_j);
-        wall_f_[i] -= out.force_on_j;
-        wall_t_[i] += out.torque_on_i;
-      }
-      for (int a = 0; a < nfresh; ++a) slots[a] = fresh[a];
-      wall_nslots_[i] = static_cast<std::uint8_t>(nfresh);
+      const PairCoefficients& c = materials_.pair(p_.material[i], walls_[w].material);
+      const ContactOutput out = ComputeContact(c, in, &s.h, options_.contact);
+      s.force_on_wall = out.force_on_j;
+      s.torque_on_wall = (xc - q.centre).cross(out.force_on_j);
+      wall_f_[i] -= out.force_on_j;
+      wall_t_[i] += out.torque_on_i;
     }
+    for (int a = 0; a < nfresh; ++a) slots[a] = fresh[a];
+    wall_nslots_[i] = static_cast<std::uint8_t>(nfresh);
   }
-  if (overflow) ThrowSimulation("a particle touches more than 8 wall features at t = " +
-                                std::to_string(time_) + " s: mesh too fine for the spheres?");
 }
 
-void Simulation::GatherForces() {
+Vec3 Simulation::WallPose::VelocityAt(const Vec3& x) const {
+  // Wall::VelocityAt with this step's pose: the same operations in the same order.
+  if (!moving) return rest_velocity;
+  Vec3 v = velocity + omega.cross(x - centre);
+  if (has_surface) v += surface;
+  return v;
+}
+
+void Simulation::GatherForces(bool kick, double dt, int* bad) {
   const int n = p_.size();
   const Vec3 g = options_.gravity;
-#pragma omp parallel for if (Parallel()) schedule(static)
+  const bool bonded = !bond_adj_start_.empty();
+  int my_bad = -1;
+#pragma omp for schedule(static) nowait
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i]) {
       p_.f[i].setZero();
@@ -303,18 +359,20 @@ void Simulation::GatherForces() {
     }
     Vec3 f = p_.mass[i] * g + wall_f_[i];
     Vec3 t = wall_t_[i];
+    // Ascending pair order: first the pairs where i is the second body (their first body is
+    // smaller, so they come before i's own pairs), then i's own pairs, contiguous from pair_start_.
     for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
-      const int k = adj_[a] >> 1;
+      const int k = adj_[a];
       if (!pair_touch_[k]) continue;
-      if (adj_[a] & 1) {
-        f += pair_f_[k];
-        t += pair_tj_[k];
-      } else {
-        f -= pair_f_[k];
-        t += pair_ti_[k];
-      }
+      f += pair_f_[k];
+      t += pair_tj_[k];
     }
-    if (!bond_adj_start_.empty())
+    for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
+      if (!pair_touch_[k]) continue;
+      f -= pair_f_[k];
+      t += pair_ti_[k];
+    }
+    if (bonded)
       for (int a = bond_adj_start_[i]; a < bond_adj_start_[i + 1]; ++a) {
         const int b = bond_adj_[a] >> 1;
         if (bond_adj_[a] & 1) {
@@ -327,16 +385,17 @@ void Simulation::GatherForces() {
       }
     p_.f[i] = f;
     p_.tq[i] = t;
+    if (kick && !p_.fixed[i]) {  // second half kick of velocity Verlet
+      p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * f;
+      p_.w[i] += (0.5 * dt * p_.inv_inertia[i]) * t;
+      if (!p_.x[i].allFinite() || !p_.v[i].allFinite() || !p_.w[i].allFinite())
+        my_bad = std::max(my_bad, i);
+    }
   }
-  // Wall loads, summed in particle order.
-  for (auto& l : wall_loads_) l = WallLoad{};
-  if (!walls_.empty())
-    for (int i = 0; i < n; ++i)
-      for (int s = 0; s < wall_nslots_[i]; ++s) {
-        const WallSlot& slot = wall_slots_[static_cast<std::size_t>(i) * kWallSlots + s];
-        wall_loads_[slot.wall].force += slot.force_on_wall;
-        wall_loads_[slot.wall].torque += slot.torque_on_wall;
-      }
+  if (my_bad >= 0) {
+#pragma omp critical(bpm_bad_particle)
+    *bad = std::max(*bad, my_bad);
+  }
 }
 
 }  // namespace bpm

@@ -106,6 +106,10 @@ bool Simulation::NeedRebuild() const {
     if (!p_.active[i]) continue;
     dmax2 = std::max(dmax2, (p_.x[i] - x_at_build_[i]).squaredNorm());
   }
+  return NeedRebuild(dmax2);
+}
+
+bool Simulation::NeedRebuild(double dmax2) const {
   const double dmax = std::sqrt(dmax2);
   const double wall_move = wall_reach_speed_ * (time_ - wall_time_at_build_);
   return 2.0 * dmax > skin_ || dmax + wall_move > skin_;
@@ -189,19 +193,14 @@ void Simulation::BuildNeighbors() {
   pair_ti_.assign(np, Vec3::Zero());
   pair_tj_.assign(np, Vec3::Zero());
 
-  // Per-particle adjacency, entries in ascending pair order.
+  // Per-particle adjacency of the pairs where the particle is the second body, ascending (its own
+  // pairs are contiguous from pair_start_ and come after these in pair order).
   adj_start_.assign(n + 1, 0);
-  for (int k = 0; k < np; ++k) {
-    ++adj_start_[pair_i_[k] + 1];
-    ++adj_start_[pair_j_[k] + 1];
-  }
+  for (int k = 0; k < np; ++k) ++adj_start_[pair_j_[k] + 1];
   for (int i = 0; i < n; ++i) adj_start_[i + 1] += adj_start_[i];
   adj_.assign(adj_start_[n], 0);
   std::vector<int> fill(adj_start_.begin(), adj_start_.end() - 1);
-  for (int k = 0; k < np; ++k) {
-    adj_[fill[pair_i_[k]]++] = 2 * k;
-    adj_[fill[pair_j_[k]]++] = 2 * k + 1;
-  }
+  for (int k = 0; k < np; ++k) adj_[fill[pair_j_[k]]++] = k;
 
   // Mesh triangle candidates per particle (body-frame queries).
   std::vector<int> tcount(n + 1, 0);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "bond_model/error.h"
 #include "bond_model/scene.h"
 
 namespace bpm {
@@ -125,6 +126,56 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveBitwiseIdenticalState) {
       EXPECT_EQ(sim->wall_loads()[w].force, ref->wall_loads()[w].force);
       EXPECT_EQ(sim->wall_loads()[w].torque, ref->wall_loads()[w].torque);
     }
+  }
+}
+
+
+// A scene run in parallel (more than kParallelMin spheres, no contacts but two head-on pairs at
+// 300 m/s): the overlap blow-up is detected inside the parallel force pass and reported after it.
+// Whatever the thread count, it names the pair with the smaller first index, at the same step.
+std::string OverlapBlowUpMessage(int threads, long long* steps) {
+  MaterialTable t;
+  t.AddMaterial({"urea", 1320.0, 8.55e7, 0.25});
+  Interaction in;
+  in.material_a = in.material_b = "urea";
+  in.restitution = 0.11;
+  in.static_friction = 0.37;
+  t.SetInteraction(in);
+  SimulationOptions o;
+  o.threads = threads;
+  o.gravity = Vec3::Zero();
+  Simulation sim(t, o);
+  ParticleSpec p;
+  p.radius = kR;
+  for (int k = 0; k < 600; ++k) {  // a 10 x 10 x 6 grid, spacing 4 R
+    p.position = 4 * kR * Vec3(k % 10, (k / 10) % 10, k / 100);
+    p.velocity = Vec3::Zero();
+    // Spheres 440 and 441, then 150 and 151, close in on each other along x.
+    if (k == 150 || k == 440) p.velocity = Vec3(300, 0, 0);
+    if (k == 151 || k == 441) p.velocity = Vec3(-300, 0, 0);
+    sim.AddParticle(p);
+  }
+  try {
+    for (int k = 0; k < 100; ++k) sim.Step();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kSimulation);
+    *steps = sim.step_count();
+    return e.what();
+  }
+  *steps = sim.step_count();
+  return "no blow-up";
+}
+
+TEST(Determinism, OverlapBlowUpInAParallelStepNamesTheSamePairAndStepOnOneTwoAndThreeThreads) {
+  long long steps1 = 0;
+  const std::string ref = OverlapBlowUpMessage(1, &steps1);
+  EXPECT_NE(ref.find("between particle 150 and particle 151"), std::string::npos) << ref;
+  EXPECT_GT(steps1, 1);
+  EXPECT_LT(steps1, 100);
+  for (int threads : {2, 3}) {
+    long long steps = 0;
+    EXPECT_EQ(OverlapBlowUpMessage(threads, &steps), ref) << threads << " threads";
+    EXPECT_EQ(steps, steps1) << threads << " threads";
   }
 }
 

@@ -105,12 +105,14 @@ class Simulation {
   bool Parallel() const { return p_.size() > kParallelMin; }
   void BuildNeighbors();
   bool NeedRebuild() const;
+  bool NeedRebuild(double max_displacement2) const;  // from the largest squared displacement
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
   void ComputePairForces(double dt);
   void ComputeBondForces(double dt);
   void ComputeWallForces(double dt);
   void BuildMeshIndex();
-  void GatherForces();
+  void GatherForces(bool kick, double dt, int* bad);  // kick: second half kick + finite check
+  int ForcePass(double dt_increment, bool kick);     // one parallel region; returns bad or -1
   void CheckOverlap(int i, int j, double overlap) const;
   [[noreturn]] void BlowUp(int i, const std::string& what) const;
 
@@ -136,7 +138,7 @@ class Simulation {
   std::vector<std::uint8_t> pair_touch_;
   std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
   std::vector<int> pair_start_;          // CSR by i into the pair arrays (size N+1)
-  std::vector<int> adj_start_, adj_;     // per particle: pair index*2 + (0: is i, 1: is j)
+  std::vector<int> adj_start_, adj_;     // per particle: the pairs where it is j, ascending
   std::vector<Vec3> x_at_build_;
   double wall_time_at_build_ = 0.0;
 
@@ -157,6 +159,15 @@ class Simulation {
   std::vector<WallSlot> wall_slots_;      // N * kWallSlots
   std::vector<std::uint8_t> wall_nslots_;
   std::vector<Vec3> wall_f_, wall_t_;     // per particle: total wall force/torque on it
+  // Wall poses of the current step (set by ForcePass before the parallel region).
+  struct WallPose {
+    Mat3 rot;
+    Vec3 plane_p, plane_n, centre, omega, velocity, rest_velocity, surface;
+    bool moving = false, has_surface = false;
+    Vec3 VelocityAt(const Vec3& x) const;  // Wall::VelocityAt at this step's time
+  };
+  std::vector<WallPose> wall_pose_;
+  bool wall_overflow_ = false;
   // Mesh candidates per particle (CSR), built with the neighbour list.
   std::vector<int> tri_start_;
   std::vector<std::pair<int, int>> tri_;  // (wall, triangle)
