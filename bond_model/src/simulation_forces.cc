@@ -10,6 +10,7 @@
 #include "bond_model/error.h"
 #include "bond_model/simulation.h"
 #include "bond_model/triangle_geometry.h"
+#include "contact_law_inline.h"
 
 namespace bpm {
 
@@ -35,7 +36,9 @@ int Simulation::ForcePass(double dt, bool kick) {
   // Wall poses at this time, once per step.
   const int nw = static_cast<int>(walls_.size());
   wall_pose_.resize(nw);
+  plane_walls_.clear();
   for (int w = 0; w < nw; ++w) {
+    if (walls_[w].type == WallType::kPlane) plane_walls_.push_back(w);
     const Wall& wall = walls_[w];
     WallPose& q = wall_pose_[w];
     q.rot = wall.Rotation(time_);
@@ -148,7 +151,7 @@ void Simulation::ComputePairForces(double dt) {
     in.omega_j = p_.w[j];
     in.dt = dt;
     const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
-    const ContactOutput out = ComputeContact(c, in, &pair_hist_[k], options_.contact);
+    const ContactOutput out = ComputeContactInline(c, in, &pair_hist_[k], options_.contact);
     pair_touch_[k] = 1;
     pair_f_[k] = out.force_on_j;
     pair_ti_[k] = out.torque_on_i;
@@ -217,6 +220,8 @@ void Simulation::ComputeWallForces(double dt) {
   const int n = p_.size();
   const int nw = static_cast<int>(walls_.size());
   const WallPose* pose = wall_pose_.data();
+  const int* planes = plane_walls_.data();
+  const int nplanes = static_cast<int>(plane_walls_.size());
   std::vector<MeshHit> hits;  // per thread; grows only when a sphere touches several features
   hits.reserve(kWallSlots);
   WallSlot fresh[kWallSlots];
@@ -234,8 +239,8 @@ void Simulation::ComputeWallForces(double dt) {
     const double ri = p_.radius[i];
     // Candidate contacts: (wall, tri, unit normal i->wall in world, overlap).
     hits.clear();
-    for (int w = 0; w < nw; ++w) {
-      if (walls_[w].type != WallType::kPlane) continue;
+    for (int q = 0; q < nplanes; ++q) {
+      const int w = planes[q];
       const double dist = (xi - pose[w].plane_p).dot(pose[w].plane_n);
       if (dist < ri) hits.push_back({w, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
     }
@@ -326,7 +331,7 @@ void Simulation::ComputeWallForces(double dt) {
           break;
         }
       const PairCoefficients& c = materials_.pair(p_.material[i], walls_[w].material);
-      const ContactOutput out = ComputeContact(c, in, &s.h, options_.contact);
+      const ContactOutput out = ComputeContactInline(c, in, &s.h, options_.contact);
       s.force_on_wall = out.force_on_j;
       s.torque_on_wall = (xc - q.centre).cross(out.force_on_j);
       wall_f_[i] -= out.force_on_j;
@@ -388,8 +393,9 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
     if (kick && !p_.fixed[i]) {  // second half kick of velocity Verlet
       p_.v[i] += (0.5 * dt * p_.inv_mass[i]) * f;
       p_.w[i] += (0.5 * dt * p_.inv_inertia[i]) * t;
-      if (!p_.x[i].allFinite() || !p_.v[i].allFinite() || !p_.w[i].allFinite())
-        my_bad = std::max(my_bad, i);
+      // a - a is +0 for a finite a and NaN otherwise: all nine components finite iff z = 0.
+      const Vec3 z = (p_.x[i] - p_.x[i]) + (p_.v[i] - p_.v[i]) + (p_.w[i] - p_.w[i]);
+      if (!(z.x() == 0.0 && z.y() == 0.0 && z.z() == 0.0)) my_bad = std::max(my_bad, i);
     }
   }
   if (my_bad >= 0) {

@@ -167,6 +167,7 @@ class Simulation {
     Vec3 VelocityAt(const Vec3& x) const;  // Wall::VelocityAt at this step's time
   };
   std::vector<WallPose> wall_pose_;
+  std::vector<int> plane_walls_;  // indices of the plane walls, ascending
   bool wall_overflow_ = false;
   // Mesh candidates per particle (CSR), built with the neighbour list.
   std::vector<int> tri_start_;
