@@ -214,6 +214,29 @@ bool SharesFeature(const TriMesh& m, const MeshHit& h, int other_tri) {
   }
 }
 
+// A plane whose normal is +-e_axis (axis -1: any other plane) at plane_p[axis] = offset.
+struct AxisPlane {
+  int axis = -1;
+  bool negative = false;
+  double offset = 0.0;
+};
+
+template <class Pose>
+AxisPlane AxisPlaneOf(const Pose& q) {
+  AxisPlane a;
+  if (!q.plane_p.allFinite()) return a;
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    if ((q.plane_n[k] == 1.0 || q.plane_n[k] == -1.0) && q.plane_n[k1] == 0.0 &&
+        q.plane_n[k2] == 0.0) {
+      a.axis = k;
+      a.negative = q.plane_n[k] < 0.0;
+      a.offset = q.plane_p[k];
+    }
+  }
+  return a;
+}
+
 }  // namespace
 
 void Simulation::ComputeWallForces(double dt) {
@@ -224,6 +247,10 @@ void Simulation::ComputeWallForces(double dt) {
   const int nplanes = static_cast<int>(plane_walls_.size());
   std::vector<MeshHit> hits;  // per thread; grows only when a sphere touches several features
   hits.reserve(kWallSlots);
+  // Planes whose normal is a coordinate axis: for a finite position (x - p).n is exactly
+  // +-(x_k - p_k), the other two terms being (finite) x 0 = +-0, so the test needs one subtraction.
+  std::vector<AxisPlane> axis_planes(nplanes);
+  for (int q = 0; q < nplanes; ++q) axis_planes[q] = AxisPlaneOf(pose[planes[q]]);
   WallSlot fresh[kWallSlots];
 #pragma omp for schedule(static)
   for (int i = 0; i < n; ++i) {
@@ -239,9 +266,17 @@ void Simulation::ComputeWallForces(double dt) {
     const double ri = p_.radius[i];
     // Candidate contacts: (wall, tri, unit normal i->wall in world, overlap).
     hits.clear();
+    const bool finite = std::isfinite(xi.x()) && std::isfinite(xi.y()) && std::isfinite(xi.z());
     for (int q = 0; q < nplanes; ++q) {
       const int w = planes[q];
-      const double dist = (xi - pose[w].plane_p).dot(pose[w].plane_n);
+      const AxisPlane& ap = axis_planes[q];
+      double dist;
+      if (ap.axis >= 0 && finite) {
+        const double d = xi[ap.axis] - ap.offset;
+        dist = ap.negative ? -d : d;
+      } else {
+        dist = (xi - pose[w].plane_p).dot(pose[w].plane_n);
+      }
       if (dist < ri) hits.push_back({w, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
     }
     const bool no_mesh = tri_start_[i] == tri_start_[i + 1];
