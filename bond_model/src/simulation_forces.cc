@@ -64,12 +64,11 @@ int Simulation::ForcePass(double dt, bool kick) {
     ComputeWallForces(dt);
     GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, &bad);
   };
-  if (Parallel()) {
-#pragma omp parallel
-    body();
-  } else {
-    body();
-  }
+  // Always a region of its own (of one thread when serial): the passes' work-sharing loops then
+  // bind to it, also when Step is called from inside a caller's parallel loop (calibration runs
+  // several simulations at once), where an orphaned loop would split over the caller's team.
+#pragma omp parallel if (Parallel())
+  body();
   for (int b = 0; b < nb; ++b)
     if (bond_broke_[b]) {
       const BondOutput& f = bond_failed_[b];
@@ -113,8 +112,8 @@ void Simulation::CheckOverlap(int i, int j, double overlap) const {
   }
 }
 
-// The passes below are orphaned work-sharing loops: inside ForcePass's parallel region they split
-// their loop over the team, outside one (serial scenes) they run on the calling thread.
+// The passes below are orphaned work-sharing loops, called only inside ForcePass's parallel
+// region (a team of one thread for serial scenes), over whose team they split their loops.
 void Simulation::ComputePairForces(double dt) {
   const int np = static_cast<int>(pair_i_.size());
   int contacts = 0;

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 #include "bond_model/error.h"
 #include "bond_model/scene.h"
@@ -129,6 +131,58 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveBitwiseIdenticalState) {
   }
 }
 
+
+// A small pile (serial: fewer than kParallelMin spheres) falling onto a plane, with contacts.
+std::unique_ptr<Simulation> SmallPile(int variant, int steps) {
+  MaterialTable t;
+  t.AddMaterial({"urea", 1320.0, 8.55e7, 0.25});
+  Interaction in;
+  in.material_a = in.material_b = "urea";
+  in.restitution = 0.11;
+  in.static_friction = 0.37;
+  in.rolling_friction = 0.16;
+  t.SetInteraction(in);
+  SimulationOptions o;
+  o.threads = 1;
+  auto sim = std::make_unique<Simulation>(t, o);
+  Lcg rng{static_cast<std::uint64_t>(11 + variant)};
+  ParticleSpec p;
+  p.radius = kR;
+  for (int k = 0; k < 64; ++k) {
+    p.position = 2.05 * kR * Vec3(k % 4, (k / 4) % 4, k / 16) + Vec3(0, 0, 1.05 * kR);
+    p.velocity = Vec3(0.3 * rng.Next(), 0.3 * rng.Next(), -0.5 + 0.3 * rng.Next());
+    sim->AddParticle(p);
+  }
+  Wall floor;
+  sim->AddWall(floor);
+  for (int k = 0; k < steps; ++k) sim->Step();
+  return sim;
+}
+
+bool SameState(const Simulation& a, const Simulation& b) {
+  const Particles& p = a.particles();
+  const Particles& q = b.particles();
+  return SameBits(p.x, q.x) && SameBits(p.v, q.v) && SameBits(p.w, q.w) && SameBits(p.f, q.f);
+}
+
+// The calibration steps several simulations at once from inside its own OpenMP loop: the engine's
+// parallel passes must stay within each simulation (a region of their own), for small scenes
+// (serial) and for large ones (a nested region) alike.
+TEST(Determinism, ScenesSteppedInsideACallersParallelLoopMatchTheRunOutsideIt) {
+  const int kRuns = 4, kSteps = 300;
+  std::vector<std::unique_ptr<Simulation>> ref(kRuns), got(kRuns);
+  for (int r = 0; r < kRuns; ++r) ref[r] = SmallPile(r, kSteps);
+  EXPECT_GT(ref[0]->contact_count(), 0);
+  auto big_ref = RunScene(1, 40);
+  std::unique_ptr<Simulation> big;
+#pragma omp parallel for num_threads(2) schedule(static, 1)
+  for (int r = 0; r <= kRuns; ++r) {
+    if (r == kRuns) big = RunScene(1, 40);
+    else got[r] = SmallPile(r, kSteps);
+  }
+  for (int r = 0; r < kRuns; ++r) EXPECT_TRUE(SameState(*got[r], *ref[r])) << "small pile " << r;
+  EXPECT_TRUE(SameState(*big, *big_ref)) << "640-sphere scene";
+}
 
 // A scene run in parallel (more than kParallelMin spheres, no contacts but two head-on pairs at
 // 300 m/s): the overlap blow-up is detected inside the parallel force pass and reported after it.
