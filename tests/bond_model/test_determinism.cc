@@ -1,7 +1,9 @@
 // Determinism across thread counts: a scene large enough that the OpenMP loops run in parallel
 // (more than kParallelMin spheres; more pairs and bonds than that too), with contacts, bonds that
 // break, a plane, a moving mesh and neighbour-list rebuilds, gives bitwise identical state on 1, 2
-// and 3 threads.
+// and 3 threads. Also: a blow-up found inside the parallel force pass is reported the same way on
+// any thread count, and simulations stepped inside a caller's parallel loop (as the calibration
+// runs them) compute what they compute outside it.
 #include <gtest/gtest.h>
 
 #include <omp.h>
