@@ -17,36 +17,32 @@ BondSection::BondSection(double r_b)
 
 namespace {
 
-// The rotation about unit axis n by an angle, with its cosine and sine computed once so that it
-// can turn several vectors (Rodrigues: v c + (n x v) s + n (n.v)(1 - c)).
-struct RotationAbout {
-  Vec3 n;
-  double c = 1.0, s = 0.0;
+// One Rodrigues rotation v -> v c + axis x v s + axis (axis . v)(1 - c), set up once and applied
+// to several vectors (the bond's shear force and bending moment turn together).
+struct Rodrigues {
   bool identity = true;
-  RotationAbout(const Vec3& axis, double angle) : n(axis) {
-    if (angle == 0.0) return;
-    c = std::cos(angle);
-    s = std::sin(angle);
-    identity = false;
-  }
-  Vec3 operator()(const Vec3& v) const {
-    if (identity) return v;
-    return v * c + n.cross(v) * s + n * (n.dot(v)) * (1.0 - c);
-  }
-};
+  Vec3 axis = Vec3::Zero();
+  double c = 1.0, s = 0.0;
 
-// The rotation that takes unit vector a onto unit vector b, prepared once for several vectors.
-struct RotationFromTo {
-  Vec3 axis = Vec3::UnitX();
-  double c = 1.0, s = 0.0;
-  bool identity = true;
-  RotationFromTo(const Vec3& a, const Vec3& b) {
+  static Rodrigues About(const Vec3& n, double angle) {
+    Rodrigues r;
+    if (angle == 0.0) return r;
+    r.identity = false;
+    r.axis = n;
+    r.c = std::cos(angle);
+    r.s = std::sin(angle);
+    return r;
+  }
+  static Rodrigues FromTo(const Vec3& a, const Vec3& b) {
+    Rodrigues r;
     const Vec3 k = a.cross(b);
-    s = k.norm();   // sin of the angle
-    c = a.dot(b);   // cos of the angle
-    if (s < 1e-300) return;  // same direction (antiparallel cannot happen in one step)
-    axis = k / s;
-    identity = false;
+    const double s = k.norm();    // sin of the angle
+    if (s < 1e-300) return r;     // same direction (antiparallel cannot happen in one step)
+    r.identity = false;
+    r.c = a.dot(b);               // cos of the angle
+    r.s = s;
+    r.axis = k / s;
+    return r;
   }
   Vec3 operator()(const Vec3& v) const {
     if (identity) return v;
@@ -56,10 +52,12 @@ struct RotationFromTo {
 
 }  // namespace
 
-Vec3 RotateAbout(const Vec3& v, const Vec3& n, double angle) { return RotationAbout(n, angle)(v); }
+Vec3 RotateAbout(const Vec3& v, const Vec3& n, double angle) {
+  return Rodrigues::About(n, angle)(v);
+}
 
 Vec3 RotateFromTo(const Vec3& v, const Vec3& a, const Vec3& b) {
-  return RotationFromTo(a, b)(v);
+  return Rodrigues::FromTo(a, b)(v);
 }
 
 BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b) {
@@ -86,9 +84,7 @@ BondOutput UpdateBond(const BondParameters& p, const BondInput& in, BondState* b
   // Turn the stored tangential vectors with the bond: tilt of the axis, then the mean spin about
   // it, so that a rigidly rotating pair builds no stress (physics.md §3).
   const double spin = 0.5 * (in.w_i + in.w_j).dot(n) * in.dt;
-  // Both rotations are prepared once and applied to both vectors (one sincos per bond-step).
-  const RotationFromTo tilt(b->axis, n);
-  const RotationAbout turn(n, spin);
+  const Rodrigues tilt = Rodrigues::FromTo(b->axis, n), turn = Rodrigues::About(n, spin);
   b->shear_force = turn(tilt(b->shear_force));
   b->bending_moment = turn(tilt(b->bending_moment));
   b->shear_force -= b->shear_force.dot(n) * n;

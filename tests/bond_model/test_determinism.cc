@@ -1,7 +1,9 @@
 // Determinism across thread counts: a scene large enough that the OpenMP loops run in parallel
 // (more than kParallelMin spheres; more pairs and bonds than that too), with contacts, bonds that
 // break, a plane, a moving mesh and neighbour-list rebuilds, gives bitwise identical state on 1, 2
-// and 3 threads.
+// and 3 threads. Also: a blow-up found inside the parallel force pass is reported the same way on
+// any thread count, and simulations stepped inside a caller's parallel loop (as the calibration
+// runs them) compute what they compute outside it.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -9,8 +11,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <sstream>
+#include <vector>
 
+#include "bond_model/error.h"
 #include "bond_model/scene.h"
 
 namespace bpm {
@@ -125,6 +130,108 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveBitwiseIdenticalState) {
       EXPECT_EQ(sim->wall_loads()[w].force, ref->wall_loads()[w].force);
       EXPECT_EQ(sim->wall_loads()[w].torque, ref->wall_loads()[w].torque);
     }
+  }
+}
+
+
+// A small pile (serial: fewer than kParallelMin spheres) falling onto a plane, with contacts.
+std::unique_ptr<Simulation> SmallPile(int variant, int steps) {
+  MaterialTable t;
+  t.AddMaterial({"urea", 1320.0, 8.55e7, 0.25});
+  Interaction in;
+  in.material_a = in.material_b = "urea";
+  in.restitution = 0.11;
+  in.static_friction = 0.37;
+  in.rolling_friction = 0.16;
+  t.SetInteraction(in);
+  SimulationOptions o;
+  o.threads = 1;
+  auto sim = std::make_unique<Simulation>(t, o);
+  Lcg rng{static_cast<std::uint64_t>(11 + variant)};
+  ParticleSpec p;
+  p.radius = kR;
+  for (int k = 0; k < 64; ++k) {
+    p.position = 2.05 * kR * Vec3(k % 4, (k / 4) % 4, k / 16) + Vec3(0, 0, 1.05 * kR);
+    p.velocity = Vec3(0.3 * rng.Next(), 0.3 * rng.Next(), -0.5 + 0.3 * rng.Next());
+    sim->AddParticle(p);
+  }
+  Wall floor;
+  sim->AddWall(floor);
+  for (int k = 0; k < steps; ++k) sim->Step();
+  return sim;
+}
+
+bool SameState(const Simulation& a, const Simulation& b) {
+  const Particles& p = a.particles();
+  const Particles& q = b.particles();
+  return SameBits(p.x, q.x) && SameBits(p.v, q.v) && SameBits(p.w, q.w) && SameBits(p.f, q.f);
+}
+
+// The calibration steps several simulations at once from inside its own OpenMP loop: the engine's
+// parallel passes must stay within each simulation (a region of their own), for small scenes
+// (serial) and for large ones (a nested region) alike.
+TEST(Determinism, ScenesSteppedInsideACallersParallelLoopMatchTheRunOutsideIt) {
+  const int kRuns = 4, kSteps = 300;
+  std::vector<std::unique_ptr<Simulation>> ref(kRuns), got(kRuns);
+  for (int r = 0; r < kRuns; ++r) ref[r] = SmallPile(r, kSteps);
+  EXPECT_GT(ref[0]->contact_count(), 0);
+  auto big_ref = RunScene(1, 40);
+  std::unique_ptr<Simulation> big;
+#pragma omp parallel for num_threads(2) schedule(static, 1)
+  for (int r = 0; r <= kRuns; ++r) {
+    if (r == kRuns) big = RunScene(1, 40);
+    else got[r] = SmallPile(r, kSteps);
+  }
+  for (int r = 0; r < kRuns; ++r) EXPECT_TRUE(SameState(*got[r], *ref[r])) << "small pile " << r;
+  EXPECT_TRUE(SameState(*big, *big_ref)) << "640-sphere scene";
+}
+
+// A scene run in parallel (more than kParallelMin spheres, no contacts but two head-on pairs at
+// 300 m/s): the overlap blow-up is detected inside the parallel force pass and reported after it.
+// Whatever the thread count, it names the pair with the smaller first index, at the same step.
+std::string OverlapBlowUpMessage(int threads, long long* steps) {
+  MaterialTable t;
+  t.AddMaterial({"urea", 1320.0, 8.55e7, 0.25});
+  Interaction in;
+  in.material_a = in.material_b = "urea";
+  in.restitution = 0.11;
+  in.static_friction = 0.37;
+  t.SetInteraction(in);
+  SimulationOptions o;
+  o.threads = threads;
+  o.gravity = Vec3::Zero();
+  Simulation sim(t, o);
+  ParticleSpec p;
+  p.radius = kR;
+  for (int k = 0; k < 600; ++k) {  // a 10 x 10 x 6 grid, spacing 4 R
+    p.position = 4 * kR * Vec3(k % 10, (k / 10) % 10, k / 100);
+    p.velocity = Vec3::Zero();
+    // Spheres 440 and 441, then 150 and 151, close in on each other along x.
+    if (k == 150 || k == 440) p.velocity = Vec3(300, 0, 0);
+    if (k == 151 || k == 441) p.velocity = Vec3(-300, 0, 0);
+    sim.AddParticle(p);
+  }
+  try {
+    for (int k = 0; k < 100; ++k) sim.Step();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kSimulation);
+    *steps = sim.step_count();
+    return e.what();
+  }
+  *steps = sim.step_count();
+  return "no blow-up";
+}
+
+TEST(Determinism, OverlapBlowUpInAParallelStepNamesTheSamePairAndStepOnOneTwoAndThreeThreads) {
+  long long steps1 = 0;
+  const std::string ref = OverlapBlowUpMessage(1, &steps1);
+  EXPECT_NE(ref.find("between particle 150 and particle 151"), std::string::npos) << ref;
+  EXPECT_GT(steps1, 1);
+  EXPECT_LT(steps1, 100);
+  for (int threads : {2, 3}) {
+    long long steps = 0;
+    EXPECT_EQ(OverlapBlowUpMessage(threads, &steps), ref) << threads << " threads";
+    EXPECT_EQ(steps, steps1) << threads << " threads";
   }
 }
 
