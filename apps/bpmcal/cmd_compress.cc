@@ -39,7 +39,7 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--block", a->block, "Block file from `bpmcal block` (default: build one)")
       ->check(CLI::ExistingFile);
   sub->add_option("--seed", a->seed, "Seed of the block built when --block is not given");
-  sub->add_option("--method", a->method, "explicit | accelerated")->capture_default_str();
+  sub->add_option("--method", a->method, "explicit | accelerated | quasistatic")->capture_default_str();
   sub->add_option("--speed-factor", a->speed_factor, "Accelerated: platen speed multiplier");
   sub->add_option("--max-displacement", a->max_displacement_mm, "End after this platen travel (mm)");
   sub->add_flag("--rate-check", a->rate_check, "Accelerated: also run at half the speed and report "
@@ -55,7 +55,8 @@ void AddCompressCommand(CLI::App& app) {
                                                   : bpm::ReadCompressionConfig(a->config);
     if (a->method == "explicit") o.method = bpm::CompressionMethod::kExplicit;
     else if (a->method == "accelerated") o.method = bpm::CompressionMethod::kAccelerated;
-    else bpm::ThrowInput("--method: expected explicit or accelerated, got " + a->method);
+    else if (a->method == "quasistatic") o.method = bpm::CompressionMethod::kQuasiStatic;
+    else bpm::ThrowInput("--method: expected explicit, accelerated or quasistatic, got " + a->method);
     if (o.method == bpm::CompressionMethod::kAccelerated && o.speed_factor == 1.0)
       o.speed_factor = bpm::kDefaultSpeedFactor;
     if (a->speed_factor > 0) o.speed_factor = a->speed_factor;

@@ -7,6 +7,7 @@
 #include "bond_model/error.h"
 #include "bond_model/paper_defaults.h"
 #include "bond_model/simulation.h"
+#include "calibration/quasi_static.h"
 
 namespace bpm {
 
@@ -30,8 +31,12 @@ bool CompressionOptions::IsValid(std::string* error) const {
 
 namespace {
 
+double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double at);
+
+}  // namespace
+
 // Least-squares slope through the points up to 30 % of the peak force.
-double InitialStiffness(const CompressionResult& r) {
+double CompressionInitialStiffness(const CompressionResult& r) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (std::size_t k = 0; k < r.force_N.size(); ++k) {
@@ -44,6 +49,8 @@ double InitialStiffness(const CompressionResult& r) {
   const double den = n * sxx - sx * sx;
   return den > 0 ? (n * sxy - sx * sy) / den : 0.0;
 }
+
+namespace {
 
 double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
   if (x.empty()) return 0.0;
@@ -61,6 +68,8 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
                                  const CompressionOptions& o, const CompressionProgress& progress) {
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
+  if (o.method == CompressionMethod::kQuasiStatic)
+    return RunQuasiStaticCompression(block, bonds, o, QuasiStaticOptions{}, nullptr, progress);
   const auto wall_start = std::chrono::steady_clock::now();
   const bool accel = o.method == CompressionMethod::kAccelerated;
   const double density_scale = accel ? o.density_scale : 1.0;
@@ -145,7 +154,7 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
     if (o.drop_fraction > 0.0 && r.displacement_at_peak < d && f < o.drop_fraction * r.peak_force)
       break;
   }
-  r.initial_stiffness = InitialStiffness(r);
+  r.initial_stiffness = CompressionInitialStiffness(r);
   r.bonds_broken = sim.broken_bond_count();
   r.steps = sim.step_count();
   // Inertial number at the peak: I = gamma_dot d sqrt(rho / P), P = F / footprint.

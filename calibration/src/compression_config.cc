@@ -15,7 +15,9 @@ CompressionOptions ReadCompressionConfig(const std::string& path) {
   const std::string method = r.String("method", "accelerated");
   if (method == "explicit") o.method = CompressionMethod::kExplicit;
   else if (method == "accelerated") o.method = CompressionMethod::kAccelerated;
-  else r.Fail("method", "expected \"explicit\" or \"accelerated\", got \"" + method + "\"");
+  else if (method == "quasistatic") o.method = CompressionMethod::kQuasiStatic;
+  else r.Fail("method", "expected \"explicit\", \"accelerated\" or \"quasistatic\", got \"" +
+                            method + "\"");
   o.platen_speed = r.Number("speed_mm_per_min", 5.0) * 1e-3 / 60.0;
   r.RequirePositive("speed_mm_per_min", o.platen_speed);
   o.speed_factor = r.Number("speed_factor", method == "accelerated" ? kDefaultSpeedFactor : 1.0);

@@ -7,6 +7,8 @@
 //    reported against the REAL test's time (t = displacement / real speed) so that it compares
 //    with the instrument's curve, with a quasi-static check (inertial number, two-rate
 //    difference).
+//  - kQuasiStatic: no dynamics; equilibrium after each platen increment, solved with KINSOL
+//    (quasi_static.h). Same outputs; `steps` counts force evaluations.
 #pragma once
 
 #include <string>
@@ -17,7 +19,7 @@
 
 namespace bpm {
 
-enum class CompressionMethod { kExplicit, kAccelerated };
+enum class CompressionMethod { kExplicit, kAccelerated, kQuasiStatic };
 
 struct CompressionOptions {
   double platen_speed = 5.0e-3 / 60.0;  // m/s, the instrument's speed (5 mm/min)
@@ -60,6 +62,9 @@ using CompressionProgress = std::function<void(double fraction, const Compressio
 CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
                                  const CompressionOptions& options,
                                  const CompressionProgress& progress = {});
+
+// Least-squares slope of force on displacement from the trigger to 30 % of the peak (N/m).
+double CompressionInitialStiffness(const CompressionResult& r);
 
 // RMS difference of two curves on force vs displacement, before the first curve's peak,
 // relative to its peak force; and the relative difference of the peaks.

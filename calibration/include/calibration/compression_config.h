@@ -1,6 +1,7 @@
 // Compression configs: a `[compression]` table in TOML, millimetres and mm/min at this edge as a
 // texture-analyser user sets them (converted to SI here). Keys (all optional):
-//   method = "explicit" | "accelerated"     speed_mm_per_min = 5.0     speed_factor = 200
+//   method = "explicit" | "accelerated" | "quasistatic"
+//                                            speed_mm_per_min = 5.0     speed_factor = 200
 //   density_scale = 1.0                      platen = "steel" | "pla"   trigger_force_g = 5.0
 //   max_displacement_mm = 2.0                drop_fraction = 0.0        sample_displacement_mm = 0.005
 //   dt = 2e-6 (s)                            threads = 0                gravity = true

@@ -1,0 +1,48 @@
+// The quasi-static compression path (`--method quasistatic`): instead of integrating the motion,
+// the platen descends in increments and after each one KINSOL (SUNDIALS, Newton-GMRES with
+// finite-difference Jacobian-vector products, line search, and a preconditioner that is the
+// sparse LU of a coloured finite-difference Jacobian) finds the displacements and rotations of
+// every sphere that make all forces and moments vanish (quasi_static_system.h). Histories are
+// committed only after convergence. Bonds whose stress exceeds a criterion at the converged state
+// are broken one at a time, the most overstressed first, each followed by a new equilibrium at
+// the same platen position (the force drop is the recorded value). When Newton fails even with a
+// halved increment (unstable softening after the peak), the run stops there with a warning.
+// docs/compression.md says why KINSOL and not CVODE, and what was measured.
+#pragma once
+
+#include <vector>
+
+#include "calibration/compression.h"
+
+namespace bpm {
+
+struct QuasiStaticOptions {
+  double force_tolerance = 1e-6;   // N, largest out-of-balance force (moments: this x 1 mm)
+  double rolling_eps_rate = 1.7e-3;  // rad/s, regularisation of type A rolling friction
+  int max_cuts = 3;                // halvings of a platen increment before giving up
+  int max_breaks_per_increment = 1000;
+  int gmres_max_dim = 40;
+};
+
+struct QuasiStaticDiagnostics {
+  // Per accepted equilibrium (one per increment, and one per re-solve after a break):
+  std::vector<double> travel_m;         // platen travel from the start
+  std::vector<double> residual_force;   // N, largest |F| on any sphere
+  std::vector<double> residual_moment;  // N m, largest |M| on any sphere
+  long long evaluations = 0;            // force evaluations in all
+  long long newton_iterations = 0, linear_iterations = 0, preconditioner_setups = 0;
+  int break_resolves = 0;               // equilibria re-solved after a bond broke
+  int increment_cuts = 0;
+  bool lost_equilibrium = false;        // Newton failed; the curve ends at lost_at_travel
+  double lost_at_travel = 0.0;          // m
+};
+
+// The same test as RunCompression (options.method is ignored), solved quasi-statically at the
+// platen speed options.platen_speed (which sets only the negligible viscous damping).
+CompressionResult RunQuasiStaticCompression(const Block& block, const BondParameters& bonds,
+                                            const CompressionOptions& options,
+                                            const QuasiStaticOptions& qs = {},
+                                            QuasiStaticDiagnostics* diagnostics = nullptr,
+                                            const CompressionProgress& progress = {});
+
+}  // namespace bpm

@@ -1,0 +1,200 @@
+#include "calibration/quasi_static.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "bond_model/error.h"
+#include "bond_model/paper_defaults.h"
+#include "calibration/quasi_static_solver.h"
+#include "calibration/quasi_static_system.h"
+
+namespace bpm {
+namespace {
+
+QuasiStaticScene SceneOf(const Block& block, const BondParameters& bonds,
+                         const CompressionOptions& o, const QuasiStaticOptions& qs) {
+  QuasiStaticScene s;
+  // The same materials as the explicit path (compression.cc).
+  s.materials.AddMaterial(paper::Urea());
+  s.materials.AddMaterial(paper::Steel());
+  s.materials.AddMaterial(paper::Pla());
+  s.materials.SetInteraction(paper::UreaUrea());
+  s.materials.SetInteraction(paper::UreaSteel());
+  s.materials.SetInteraction(paper::UreaPla());
+  s.particle_material = s.materials.Index("urea");
+  s.plate_material = s.materials.Index(o.platen_material);
+  const double rho = s.materials.material(s.particle_material).density;
+  s.x0 = block.positions;
+  s.radius = block.radii;
+  for (double r : block.radii) s.mass.push_back(rho * 4.0 / 3.0 * M_PI * r * r * r);
+  s.bonds = block.bonds;
+  s.bond_law = bonds;
+  s.gravity = o.gravity ? Vec3(0, 0, -9.81) : Vec3::Zero();
+  s.platen_z0 = block.height();
+  s.rolling_eps_rate = qs.rolling_eps_rate;
+  return s;
+}
+
+struct Driver {
+  QuasiStaticSystem* system;
+  EquilibriumSolver* solver;
+  const QuasiStaticOptions& qs;
+  QuasiStaticDiagnostics& diag;
+  std::vector<double> residual;
+
+  void Account(const EquilibriumStats& st) {
+    diag.newton_iterations += st.nonlinear_iterations;
+    diag.linear_iterations += st.linear_iterations;
+    diag.preconditioner_setups += st.setups;
+  }
+  void Record(const std::vector<double>& y) {
+    system->Commit(y.data(), residual.data());
+    double f, m;
+    solver->Norms(residual, &f, &m);
+    diag.travel_m.push_back(system->travel());
+    diag.residual_force.push_back(f);
+    diag.residual_moment.push_back(m);
+  }
+  // Equilibrium at platen travel `to` from the committed state, over `pseudo_time`; halves the
+  // increment up to max_cuts times. `guess`: predicted increment (scaled). False: no equilibrium.
+  bool Advance(double to, double pseudo_time, std::vector<double>* guess, int depth = 0) {
+    system->BeginIncrement(to, pseudo_time);
+    std::vector<double> y = *guess;
+    EquilibriumStats st = solver->Solve(&y, false);
+    Account(st);
+    if (!st.converged) {  // once more from a zero guess and a fresh preconditioner
+      std::fill(y.begin(), y.end(), 0.0);
+      st = solver->Solve(&y, true);
+      Account(st);
+    }
+    if (st.converged) {
+      Record(y);
+      *guess = y;
+      return true;
+    }
+    if (depth >= qs.max_cuts) return false;
+    ++diag.increment_cuts;
+    const double from = system->travel();
+    std::vector<double> half(guess->size());
+    for (std::size_t k = 0; k < half.size(); ++k) half[k] = 0.5 * (*guess)[k];
+    if (!Advance(0.5 * (from + to), 0.5 * pseudo_time, &half, depth + 1)) return false;
+    if (!Advance(to, 0.5 * pseudo_time, &half, depth + 1)) return false;
+    for (std::size_t k = 0; k < half.size(); ++k) (*guess)[k] = 2.0 * half[k];
+    return true;
+  }
+  // Breaks overstressed bonds one at a time (most overstressed first), re-solving at the same
+  // platen position after each. False: no equilibrium after a break.
+  bool BreakAndResolve(double pseudo_time) {
+    for (int k = 0; k < qs.max_breaks_per_increment; ++k) {
+      int worst = -1;
+      double worst_ratio = 1.0;
+      for (int b = 0; b < system->bond_count(); ++b) {
+        if (system->bond_broken(b)) continue;
+        const double ratio = system->BondOverstress(b);
+        if (ratio > worst_ratio) {
+          worst_ratio = ratio;
+          worst = b;
+        }
+      }
+      if (worst < 0) return true;
+      system->BreakBond(worst);
+      ++diag.break_resolves;
+      std::vector<double> zero(system->unknowns(), 0.0);
+      if (!Advance(system->travel(), pseudo_time, &zero)) return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+CompressionResult RunQuasiStaticCompression(const Block& block, const BondParameters& bonds,
+                                            const CompressionOptions& o,
+                                            const QuasiStaticOptions& qs,
+                                            QuasiStaticDiagnostics* diagnostics,
+                                            const CompressionProgress& progress) {
+  std::string error;
+  if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
+  if (!(qs.force_tolerance > 0.0)) ThrowInput("quasi-static: force_tolerance must be > 0 N");
+  if (!(qs.rolling_eps_rate > 0.0)) ThrowInput("quasi-static: rolling_eps_rate must be > 0 rad/s");
+  if (qs.max_cuts < 0) ThrowInput("quasi-static: max_cuts must be >= 0");
+  const auto wall_start = std::chrono::steady_clock::now();
+  QuasiStaticDiagnostics local;
+  QuasiStaticDiagnostics& diag = diagnostics ? *diagnostics : local;
+  diag = QuasiStaticDiagnostics{};
+
+  QuasiStaticSystem system(SceneOf(block, bonds, o, qs));
+  EquilibriumSolver solver(&system, qs.force_tolerance, qs.gmres_max_dim);
+  Driver drv{&system, &solver, qs, diag, std::vector<double>(system.unknowns())};
+
+  CompressionResult r;
+  r.method = "quasistatic";
+  r.bonds_formed = static_cast<int>(block.bonds.size());
+  const double step = o.sample_displacement;          // platen travel per increment
+  const double pseudo_time = step / o.platen_speed;   // the real test's time for it
+  std::vector<double> guess(system.unknowns(), 0.0);
+  // The block settles under gravity before the platen moves.
+  if (!drv.Advance(0.0, pseudo_time, &guess))
+    ThrowSimulation("quasi-static compression: no equilibrium of the block under gravity");
+  std::fill(guess.begin(), guess.end(), 0.0);
+  double travel_at_trigger = -1.0, last_report = 0.0;
+  for (long long k = 1;; ++k) {
+    const double travel = k * step;
+    bool ok = drv.Advance(travel, pseudo_time, &guess);
+    if (ok) ok = drv.BreakAndResolve(pseudo_time);
+    if (!ok) {
+      diag.lost_equilibrium = true;
+      diag.lost_at_travel = system.travel();
+      std::ostringstream w;
+      w << "quasi-static: no equilibrium found past platen travel " << system.travel() * 1e3
+        << " mm (unstable softening or a loose fragment); the curve ends there";
+      r.warnings.push_back(w.str());
+      break;
+    }
+    // The force on the platen at the committed equilibrium (the last re-solve after breaks).
+    std::vector<double> res(system.unknowns());
+    std::vector<double> zero(system.unknowns(), 0.0);
+    system.BeginIncrement(system.travel(), pseudo_time);
+    const double f = system.Residual(zero.data(), res.data());
+    if (travel_at_trigger < 0.0) {
+      if (f <= o.trigger_force) {
+        if (travel > 0.5 * block.height())
+          ThrowSimulation("compression: the platen travelled half the block height without "
+                          "reaching the trigger force");
+        continue;
+      }
+      travel_at_trigger = travel;
+    }
+    const double d = travel - travel_at_trigger;
+    r.displacement_m.push_back(d);
+    r.time_s.push_back(d / o.platen_speed);
+    r.force_N.push_back(f);
+    if (f > r.peak_force) {
+      r.peak_force = f;
+      r.time_at_peak = d / o.platen_speed;
+      r.displacement_at_peak = d;
+    }
+    if (progress && d - last_report > 0.02 * o.max_displacement) {
+      last_report = d;
+      progress(d / o.max_displacement, r);
+    }
+    if (d >= o.max_displacement - 1e-3 * step) break;
+    if (o.drop_fraction > 0.0 && r.displacement_at_peak < d && f < o.drop_fraction * r.peak_force)
+      break;
+  }
+  diag.evaluations = system.evaluations();
+  r.initial_stiffness = CompressionInitialStiffness(r);
+  r.bonds_broken = system.broken_bond_count();
+  r.steps = system.evaluations();
+  const double h = block.height();
+  const double footprint = block.stats.envelope.x() * block.stats.envelope.y();
+  const double p_peak = std::max(r.peak_force, 1e-12) / std::max(footprint, 1e-12);
+  r.max_inertial_number = (o.platen_speed / h) * block.options.diameter *
+                          std::sqrt(paper::Urea().density / p_peak);
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace bpm
