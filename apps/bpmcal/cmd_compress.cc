@@ -23,7 +23,7 @@ struct CompressArgs {
   int threads = 0;
   std::uint64_t seed = 1;
   bool rate_check = false;
-  std::string taxt_export;
+  std::string taxt_export, reference;
   double noise_g = 0.0;
   std::uint64_t noise_seed = 1;
 };
@@ -49,6 +49,9 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--noise-g", a->noise_g, "Export: Gaussian force noise (grams, sd)");
   sub->add_option("--noise-seed", a->noise_seed, "Export: noise seed");
   sub->add_option("--threads", a->threads, "OpenMP threads (0: default)");
+  sub->add_option("--reference", a->reference, "Run folder of an earlier compress (e.g. the "
+                                               "explicit path): write comparison.json against it")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--out", a->out, "Output folder")->required();
   sub->callback([a] {
     bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
@@ -76,6 +79,8 @@ void AddCompressCommand(CLI::App& app) {
     } else {
       block = bpm::LoadBlock(a->block);
     }
+    std::optional<bpm::CompressionResult> reference;
+    if (!a->reference.empty()) reference = bpm::ReadCompressionRun(a->reference);
     bpmcal::Progress progress("compress");
     auto report = [&](double f, const bpm::CompressionResult& r) {
       char msg[128];
@@ -99,7 +104,10 @@ void AddCompressCommand(CLI::App& app) {
     if (!a->taxt_export.empty())
       bpm::WriteSyntheticTaxt(a->taxt_export, r, a->noise_g, a->noise_seed,
                               "bpmcal " + bpmcal::CommandLine());
-    std::cout << bpm::CompressionBrief(r, half) << "compress: results in " << a->out << "\n";
+    std::cout << bpm::CompressionBrief(r, half);
+    if (reference)
+      std::cout << bpm::WriteReferenceComparison(a->out, a->reference, *reference, r);
+    std::cout << "compress: results in " << a->out << "\n";
   });
 }
 

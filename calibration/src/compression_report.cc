@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "bond_model/svg_plot.h"
 #include "bond_model/version.h"
 #include "calibration/bond_file.h"
+#include "calibration/delimited_text.h"
 
 namespace bpm {
 namespace {
@@ -92,6 +94,77 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
   fig.AddLine("simulated", r.time_s, r.force_N);
   if (half) fig.AddSeries({"half speed", half->time_s, half->force_N, plot::Style::kLine, "", true});
   fig.Save(d / "force_time.svg");
+}
+
+CompressionResult ReadCompressionRun(const std::string& dir) {
+  const std::filesystem::path d(dir);
+  const std::string csv = (d / "force_time.csv").string();
+  const TextLines text = DecodeText(ReadFileBytes(csv), csv);
+  CompressionResult r;
+  if (text.lines.empty() || text.lines[0] != "time_s,displacement_mm,force_N")
+    ThrowInputAt(csv, 1, "header", "expected time_s,displacement_mm,force_N");
+  for (std::size_t k = 1; k < text.lines.size(); ++k) {
+    if (text.lines[k].empty()) continue;
+    const auto f = SplitFields(text.lines[k], ',');
+    if (f.size() != 3) ThrowInputAt(csv, k + 1, "row", "expected 3 comma-separated numbers");
+    double v[3];
+    for (int c = 0; c < 3; ++c) {
+      std::size_t used = 0;
+      try {
+        v[c] = std::stod(f[c].text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != f[c].text.size() || !std::isfinite(v[c]))
+        ThrowInputAt(csv, k + 1, c == 0 ? "time_s" : c == 1 ? "displacement_mm" : "force_N",
+                     "expected a number, got \"" + f[c].text + "\"");
+    }
+    r.time_s.push_back(v[0]);
+    r.displacement_m.push_back(v[1] * 1e-3);
+    r.force_N.push_back(v[2]);
+    if (v[2] > r.peak_force) {
+      r.peak_force = v[2];
+      r.time_at_peak = v[0];
+      r.displacement_at_peak = v[1] * 1e-3;
+    }
+  }
+  if (r.force_N.size() < 2) ThrowInputAt(csv, 2, "rows", "expected at least two points");
+  const std::string js = (d / "summary.json").string();
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadFileBytes(js));
+    r.method = j.value("method", std::string());
+    r.wall_time = j.value("wall_time_s", 0.0);
+    r.steps = j.value("steps", 0LL);
+  } catch (const nlohmann::json::exception& e) {
+    ThrowInputAt(js, 1, "summary", std::string("not valid JSON: ") + e.what());
+  }
+  return r;
+}
+
+std::string WriteReferenceComparison(const std::string& dir, const std::string& reference_dir,
+                                     const CompressionResult& ref, const CompressionResult& r) {
+  const CurveDifference d = CompareCurves(ref, r);
+  nlohmann::json j;
+  j["reference"] = reference_dir;
+  j["reference_method"] = ref.method;
+  j["method"] = r.method;
+  j["rms_difference_before_peak_of_peak"] = d.rms_before_peak;
+  j["peak_difference"] = d.peak;
+  j["peak_ratio"] = ref.peak_force > 0 ? r.peak_force / ref.peak_force : 0.0;
+  j["reference_peak_N"] = ref.peak_force;
+  j["peak_N"] = r.peak_force;
+  j["reference_wall_time_s"] = ref.wall_time;
+  j["wall_time_s"] = r.wall_time;
+  j["wall_time_ratio"] = r.wall_time > 0 ? ref.wall_time / r.wall_time : 0.0;
+  j["reference_steps"] = ref.steps;
+  j["steps"] = r.steps;
+  WriteTextAtomically(std::filesystem::path(dir) / "comparison.json", j.dump(2) + "\n");
+  std::ostringstream s;
+  s.precision(4);
+  s << "compress: vs " << ref.method << " reference: RMS difference before peak "
+    << 100 * d.rms_before_peak << " % of peak, peak ratio " << j["peak_ratio"].get<double>()
+    << ", wall time " << j["wall_time_ratio"].get<double>() << "x faster\n";
+  return s.str();
 }
 
 std::string CompressionBrief(const CompressionResult& r, const std::optional<CompressionResult>& half) {

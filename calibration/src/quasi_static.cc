@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "bond_model/error.h"
 #include "bond_model/paper_defaults.h"
+#include "calibration/quasi_static_relaxation.h"
 #include "calibration/quasi_static_solver.h"
 #include "calibration/quasi_static_system.h"
 
@@ -43,6 +46,7 @@ struct Driver {
   const QuasiStaticOptions& qs;
   QuasiStaticDiagnostics& diag;
   std::vector<double> residual;
+  double dt;  // s, time step of the dynamic relaxations
 
   void Account(const EquilibriumStats& st) {
     diag.newton_iterations += st.nonlinear_iterations;
@@ -59,15 +63,31 @@ struct Driver {
   }
   // Equilibrium at platen travel `to` from the committed state, over `pseudo_time`; halves the
   // increment up to max_cuts times. `guess`: predicted increment (scaled). False: no equilibrium.
-  bool Advance(double to, double pseudo_time, std::vector<double>* guess, int depth = 0) {
+  bool Advance(double to, double pseudo_time, std::vector<double>* guess, int depth = 0,
+               bool after_break = false) {
     system->BeginIncrement(to, pseudo_time);
     std::vector<double> y = *guess;
     EquilibriumStats st = solver->Solve(&y, false);
     Account(st);
-    if (!st.converged) {  // once more from a zero guess and a fresh preconditioner
+    if (!st.converged && !after_break) {  // once more from zero, with a fresh preconditioner
+      if (std::getenv("BPMCAL_QS_DEBUG"))
+        std::fprintf(stderr, "qs: travel %.4f mm depth %d: flag %d, |F| %.3g N, |M| %.3g, nni %ld\n",
+                     to * 1e3, depth, st.flag, st.max_force, st.max_moment, st.nonlinear_iterations);
       std::fill(y.begin(), y.end(), 0.0);
       st = solver->Solve(&y, true);
       Account(st);
+      if (std::getenv("BPMCAL_QS_DEBUG"))
+        std::fprintf(stderr, "qs:   retry: flag %d, |F| %.3g N, |M| %.3g, nni %ld\n", st.flag,
+                     st.max_force, st.max_moment, st.nonlinear_iterations);
+    }
+    if (!st.converged) {  // pseudo-transient continuation from the committed state
+      std::fill(y.begin(), y.end(), 0.0);
+      st = solver->SolveWithContinuation(&y, qs.continuation_steps);
+      Account(st);
+      ++diag.continuations;
+      if (std::getenv("BPMCAL_QS_DEBUG"))
+        std::fprintf(stderr, "qs:   continuation: %s, |F| %.3g N, nni %ld\n",
+                     st.converged ? "converged" : "failed", st.max_force, st.nonlinear_iterations);
     }
     if (st.converged) {
       Record(y);
@@ -84,27 +104,45 @@ struct Driver {
     for (std::size_t k = 0; k < half.size(); ++k) (*guess)[k] = 2.0 * half[k];
     return true;
   }
-  // Breaks overstressed bonds one at a time (most overstressed first), re-solving at the same
-  // platen position after each. False: no equilibrium after a break.
+  // Breaks every bond over a criterion at the converged state, follows the break dynamically
+  // (quasi_static_relaxation.h, more bonds may break), then finds the new equilibrium at the
+  // same platen position; repeats until no bond is over. False: no equilibrium.
   bool BreakAndResolve(double pseudo_time) {
     for (int k = 0; k < qs.max_breaks_per_increment; ++k) {
-      int worst = -1;
-      double worst_ratio = 1.0;
-      for (int b = 0; b < system->bond_count(); ++b) {
-        if (system->bond_broken(b)) continue;
-        const double ratio = system->BondOverstress(b);
-        if (ratio > worst_ratio) {
-          worst_ratio = ratio;
-          worst = b;
+      int broke = 0;
+      for (int b = 0; b < system->bond_count(); ++b)
+        if (!system->bond_broken(b) && system->BondOverstress(b) > 1.0) {
+          system->BreakBond(b);
+          ++broke;
         }
-      }
-      if (worst < 0) return true;
-      system->BreakBond(worst);
+      if (broke == 0) return true;
       ++diag.break_resolves;
-      std::vector<double> zero(system->unknowns(), 0.0);
-      if (!Advance(system->travel(), pseudo_time, &zero)) return false;
+      const RelaxationStats rs = RelaxDynamically(system, dt, qs.relax_steps);
+      diag.relaxation_steps += rs.steps;
+      diag.spheres_removed += system->RemoveLooseSpheres();
+      if (std::getenv("BPMCAL_QS_DEBUG"))
+        std::fprintf(stderr, "qs: travel %.4f mm: %d bonds broke, %d more in %d dynamic steps\n",
+                     system->travel() * 1e3, broke, rs.bonds_broken, rs.steps);
+      if (!Resolve(pseudo_time)) return false;
     }
     return true;
+  }
+  // Equilibrium at the committed platen position; if Newton (and continuation) fail, a longer
+  // dynamic relaxation first, then once more.
+  bool Resolve(double pseudo_time) {
+    std::vector<double> zero(system->unknowns(), 0.0);
+    if (Advance(system->travel(), pseudo_time, &zero, qs.max_cuts, true)) return true;
+    const RelaxationStats rs = RelaxDynamically(system, dt, 3 * qs.relax_steps);
+    diag.relaxation_steps += rs.steps;
+    diag.spheres_removed += system->RemoveLooseSpheres();
+    std::fill(zero.begin(), zero.end(), 0.0);
+    return Advance(system->travel(), pseudo_time, &zero, qs.max_cuts, true);
+  }
+  // Moves the platen to `travel` with the spheres held (the start of a relaxation).
+  void MovePlaten(double travel, double pseudo_time) {
+    std::vector<double> zero(system->unknowns(), 0.0);
+    system->BeginIncrement(travel, pseudo_time);
+    system->Commit(zero.data(), residual.data());
   }
 };
 
@@ -127,7 +165,7 @@ CompressionResult RunQuasiStaticCompression(const Block& block, const BondParame
 
   QuasiStaticSystem system(SceneOf(block, bonds, o, qs));
   EquilibriumSolver solver(&system, qs.force_tolerance, qs.gmres_max_dim);
-  Driver drv{&system, &solver, qs, diag, std::vector<double>(system.unknowns())};
+  Driver drv{&system, &solver, qs, diag, std::vector<double>(system.unknowns()), o.dt};
 
   CompressionResult r;
   r.method = "quasistatic";
@@ -140,18 +178,33 @@ CompressionResult RunQuasiStaticCompression(const Block& block, const BondParame
     ThrowSimulation("quasi-static compression: no equilibrium of the block under gravity");
   std::fill(guess.begin(), guess.end(), 0.0);
   double travel_at_trigger = -1.0, last_report = 0.0;
+  int unconverged_in_a_row = 0;
   for (long long k = 1;; ++k) {
     const double travel = k * step;
     bool ok = drv.Advance(travel, pseudo_time, &guess);
+    if (!ok) {  // Newton lost the path (a snap-through): follow it dynamically
+      drv.MovePlaten(travel, pseudo_time);
+      ok = drv.Resolve(pseudo_time);
+      std::fill(guess.begin(), guess.end(), 0.0);
+    }
     if (ok) ok = drv.BreakAndResolve(pseudo_time);
     if (!ok) {
-      diag.lost_equilibrium = true;
-      diag.lost_at_travel = system.travel();
-      std::ostringstream w;
-      w << "quasi-static: no equilibrium found past platen travel " << system.travel() * 1e3
-        << " mm (unstable softening or a loose fragment); the curve ends there";
-      r.warnings.push_back(w.str());
-      break;
+      // No equilibrium even after dynamic relaxation: keep the relaxed state (as the explicit
+      // engine would be at that moment), count it, and go on; stop after too many in a row.
+      ++diag.unconverged_increments;
+      if (++unconverged_in_a_row > qs.max_unconverged_in_a_row) {
+        diag.lost_equilibrium = true;
+        diag.lost_at_travel = system.travel();
+        std::ostringstream w;
+        w << "quasi-static: no equilibrium found in " << unconverged_in_a_row
+          << " increments in a row up to platen travel " << system.travel() * 1e3
+          << " mm; the curve ends there";
+        r.warnings.push_back(w.str());
+        break;
+      }
+      std::fill(guess.begin(), guess.end(), 0.0);
+    } else {
+      unconverged_in_a_row = 0;
     }
     // The force on the platen at the committed equilibrium (the last re-solve after breaks).
     std::vector<double> res(system.unknowns());
@@ -185,6 +238,9 @@ CompressionResult RunQuasiStaticCompression(const Block& block, const BondParame
       break;
   }
   diag.evaluations = system.evaluations();
+  if (diag.unconverged_increments > 0)
+    r.warnings.push_back("quasi-static: " + std::to_string(diag.unconverged_increments) +
+                         " increments ended in a dynamically relaxed state, not an equilibrium");
   r.initial_stiffness = CompressionInitialStiffness(r);
   r.bonds_broken = system.broken_bond_count();
   r.steps = system.evaluations();

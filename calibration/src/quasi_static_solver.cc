@@ -9,6 +9,8 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "bond_model/error.h"
 
@@ -25,6 +27,9 @@ struct EquilibriumSolver::Impl {
   bool have_lu = false;
   long setups = 0;
   std::vector<double> scratch_y, scratch_r;
+  // Pseudo-transient continuation: G(y) = R(y) - shift kdiag (y - y_ref).
+  double shift = 0.0;
+  std::vector<double> kdiag, y_ref;
 
   // Distance-2 colouring of the interaction graph (greedy, particle order: deterministic).
   std::vector<std::vector<int>> Colour() const {
@@ -83,8 +88,13 @@ struct EquilibriumSolver::Impl {
     for (int k = 0; k < m; ++k) max_diag = std::max(max_diag, std::abs(diag[k]));
     // A small diagonal shift keeps free modes (a sphere's spin about its only contact normal)
     // from making the preconditioner singular; it is only a preconditioner.
-    const double shift = 1e-8 * std::max(max_diag, 1.0);
-    for (int k = 0; k < m; ++k) trip.emplace_back(k, k, diag[k] >= 0 ? shift : -shift);
+    const double reg = 1e-8 * std::max(max_diag, 1.0);
+    if (shift == 0.0) {
+      kdiag.resize(m);
+      for (int k = 0; k < m; ++k) kdiag[k] = std::max(std::abs(diag[k]), 1e-6 * max_diag);
+    }
+    for (int k = 0; k < m; ++k)
+      trip.emplace_back(k, k, (diag[k] >= 0 ? reg : -reg) - shift * kdiag[k]);
     Eigen::SparseMatrix<double> jac(m, m);
     jac.setFromTriplets(trip.begin(), trip.end());
     lu.analyzePattern(jac);
@@ -93,14 +103,26 @@ struct EquilibriumSolver::Impl {
     (void)n;
     return have_lu ? 0 : 1;  // > 0: recoverable for KINSOL
   }
+  // r0 from the shifted function: remove the shift term again before the differences.
+  int SetupShifted(const double* y, const double* g0) {
+    if (shift == 0.0) return Setup(y, g0);
+    const int m = system->unknowns();
+    std::vector<double> r0(g0, g0 + m);
+    for (int k = 0; k < m; ++k) r0[k] += shift * kdiag[k] * (y[k] - y_ref[k]);
+    return Setup(y, r0.data());
+  }
 };
 
 namespace {
 
 int Func(N_Vector u, N_Vector f, void* data) {
   auto* impl = static_cast<EquilibriumSolver::Impl*>(data);
-  impl->system->Residual(N_VGetArrayPointer(u), N_VGetArrayPointer(f));
-  const double* r = N_VGetArrayPointer(f);
+  const double* y = N_VGetArrayPointer(u);
+  double* r = N_VGetArrayPointer(f);
+  impl->system->Residual(y, r);
+  if (impl->shift != 0.0)
+    for (int k = 0; k < impl->system->unknowns(); ++k)
+      r[k] -= impl->shift * impl->kdiag[k] * (y[k] - impl->y_ref[k]);
   for (int k = 0; k < impl->system->unknowns(); ++k)
     if (!std::isfinite(r[k])) return 1;
   return 0;
@@ -108,7 +130,7 @@ int Func(N_Vector u, N_Vector f, void* data) {
 
 int PSetup(N_Vector uu, N_Vector, N_Vector fval, N_Vector, void* data) {
   auto* impl = static_cast<EquilibriumSolver::Impl*>(data);
-  return impl->Setup(N_VGetArrayPointer(uu), N_VGetArrayPointer(fval));
+  return impl->SetupShifted(N_VGetArrayPointer(uu), N_VGetArrayPointer(fval));
 }
 
 int PSolve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* data) {
@@ -199,6 +221,72 @@ EquilibriumStats EquilibriumSolver::Solve(std::vector<double>* y, bool fresh) {
   st.converged = std::isfinite(st.max_force) && st.max_force <= s.force_tolerance &&
                  st.max_moment <= s.force_tolerance * sc.arm;
   return st;
+}
+
+EquilibriumStats EquilibriumSolver::SolveWithContinuation(std::vector<double>* y, int max_steps) {
+  Impl& s = *impl_;
+  const int m = s.system->unknowns();
+  EquilibriumStats total;
+  auto add = [&](const EquilibriumStats& st) {
+    total.nonlinear_iterations += st.nonlinear_iterations;
+    total.linear_iterations += st.linear_iterations;
+    total.setups += st.setups;
+  };
+  // The stiffness diagonal at the start (an unshifted preconditioner setup).
+  s.shift = 0.0;
+  {
+    std::vector<double> r(m);
+    s.system->Residual(y->data(), r.data());
+    if (s.Setup(y->data(), r.data()) != 0) return total;
+    ++total.setups;
+  }
+  double shift = 1.0;
+  for (int k = 0; k < max_steps; ++k) {
+    s.shift = shift;
+    s.y_ref = *y;
+    std::vector<double> trial = *y;
+    const EquilibriumStats st = Solve(&trial, k == 0);
+    add(st);
+    // Solve() judged the unshifted residual: done when it is an equilibrium.
+    if (std::isfinite(st.max_force) && (st.flag >= 0 || st.converged)) {
+      *y = trial;
+      if (st.converged) {
+        s.shift = 0.0;
+        EquilibriumStats fin = Solve(y, true);  // polish without the shift
+        add(fin);
+        fin.nonlinear_iterations = total.nonlinear_iterations;
+        fin.linear_iterations = total.linear_iterations;
+        fin.setups = total.setups;
+        return fin;
+      }
+      shift *= 0.1;
+    } else {
+      shift *= 4.0;
+      if (shift > 1e4) break;
+    }
+    if (shift < 1e-6) shift = 0.0;
+  }
+  s.shift = 0.0;
+  total.converged = false;
+  std::vector<double> r(m);
+  total.platen_force = s.system->Residual(y->data(), r.data());
+  Norms(r, &total.max_force, &total.max_moment);
+  if (std::getenv("BPMCAL_QS_DEBUG")) {
+    int worst = 0;
+    double fw = 0;
+    for (int i = 0; i < s.system->size(); ++i) {
+      const double f = std::hypot(r[6 * i], r[6 * i + 1], r[6 * i + 2]);
+      if (f > fw) { fw = f; worst = i; }
+    }
+    int nb = 0;
+    for (int b = 0; b < s.system->bond_count(); ++b)
+      if (!s.system->bond_broken(b) && (s.system->bond_i(b) == worst || s.system->bond_j(b) == worst)) ++nb;
+    std::fprintf(stderr, "qs: continuation failed: worst sphere %d (|F| %.3g N), %d intact bonds, "
+                 "%zu neighbours, moved %.3g um\n", worst, fw * s.system->scales().force, nb,
+                 s.system->neighbours()[worst].size(),
+                 std::hypot((*y)[6 * worst], (*y)[6 * worst + 1], (*y)[6 * worst + 2]));
+  }
+  return total;
 }
 
 }  // namespace bpm

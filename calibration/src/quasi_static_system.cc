@@ -36,6 +36,7 @@ QuasiStaticSystem::QuasiStaticSystem(QuasiStaticScene scene) : scene_(std::move(
   bond_tau_.assign(bonds_.size(), 0.0);
   wall_hist_.assign(2 * n, ContactHistory{});
   wall_touch_.assign(2 * n, 0);
+  active_.assign(n, 1);
   f_.resize(n);
   t_.resize(n);
   double rmin = scene_.radius[0];
@@ -89,6 +90,33 @@ double QuasiStaticSystem::BondOverstress(int b) const {
   return std::max(bond_sigma_[b] / p.critical_normal_stress, bond_tau_[b] / p.critical_shear_stress);
 }
 
+int QuasiStaticSystem::RemoveLooseSpheres() {
+  const int n = size();
+  std::vector<std::uint8_t> held(n, 0);
+  for (const auto& b : bonds_)
+    if (!b.broken) held[b.i] = held[b.j] = 1;
+  for (const auto& [i, j] : candidates_) {
+    const double rsum = scene_.radius[i] + scene_.radius[j];
+    if ((x_[j] - x_[i]).squaredNorm() < rsum * rsum && active_[i] && active_[j])
+      held[i] = held[j] = 1;
+  }
+  for (int i = 0; i < n; ++i)
+    if (wall_touch_[2 * i] || wall_touch_[2 * i + 1]) held[i] = 1;
+  int removed = 0;
+  for (int i = 0; i < n; ++i)
+    if (active_[i] && !held[i]) {
+      active_[i] = 0;
+      ++removed;
+    }
+  return removed;
+}
+
+int QuasiStaticSystem::removed_count() const {
+  int k = 0;
+  for (auto a : active_) k += a ? 0 : 1;
+  return k;
+}
+
 int QuasiStaticSystem::broken_bond_count() const {
   int k = 0;
   for (const auto& b : bonds_) k += b.broken ? 1 : 0;
@@ -107,7 +135,7 @@ double QuasiStaticSystem::Evaluate(const double* y, double* residual, bool commi
     dth[i] = Vec3(y[6 * i + 3], y[6 * i + 4], y[6 * i + 5]) * scales_.angle;
     xt[i] = x_[i] + dx[i];
     max_move = std::max(max_move, dx[i].norm());
-    f_[i] = scene_.mass[i] * scene_.gravity;
+    f_[i] = active_[i] ? Vec3(scene_.mass[i] * scene_.gravity) : Vec3::Zero();
     t_[i].setZero();
   }
   // Pairs: the candidate list of the committed state, or all pairs if a trial moved far.
@@ -126,7 +154,7 @@ double QuasiStaticSystem::Evaluate(const double* y, double* residual, bool commi
     const Vec3 d = xt[j] - xt[i];
     const double rsum = scene_.radius[i] + scene_.radius[j];
     const double dist2 = d.squaredNorm();
-    if (dist2 >= rsum * rsum) continue;
+    if (dist2 >= rsum * rsum || !active_[i] || !active_[j]) continue;
     const double dist = std::sqrt(dist2);
     const Vec3 nrm = d / dist;
     ContactInput in;
@@ -189,7 +217,7 @@ double QuasiStaticSystem::Evaluate(const double* y, double* residual, bool commi
       const double ri = scene_.radius[i];
       const double dist = (xt[i].z() - plate_z[w]) * plate_n[w];
       ContactHistory& committed = wall_hist_[2 * i + w];
-      if (dist >= ri) {
+      if (dist >= ri || !active_[i]) {
         if (commit) {
           committed = ContactHistory{};
           wall_touch_[2 * i + w] = 0;
@@ -226,8 +254,8 @@ double QuasiStaticSystem::Evaluate(const double* y, double* residual, bool commi
   const double fs = 1.0 / scales_.force, ms = 1.0 / (scales_.force * scales_.arm);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) {
-      residual[6 * i + k] = f_[i][k] * fs;
-      residual[6 * i + 3 + k] = t_[i][k] * ms;
+      residual[6 * i + k] = active_[i] ? f_[i][k] * fs : -y[6 * i + k];
+      residual[6 * i + 3 + k] = active_[i] ? t_[i][k] * ms : -y[6 * i + 3 + k];
     }
   if (commit) {
     x_ = xt;

@@ -13,6 +13,15 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
                              const CompressionOptions& options, const CompressionResult& result,
                              const std::optional<CompressionResult>& half_speed);
 
+// Reads back the curve and summary of a run folder written by WriteCompressionOutputs (peak,
+// method and wall time from the curve and summary.json). Bad or missing files: kInput.
+CompressionResult ReadCompressionRun(const std::string& dir);
+
+// Compares `r` with a reference run (CompareCurves, peak ratio, wall-time ratio reference / r),
+// writes `dir`/comparison.json and returns a line for the terminal.
+std::string WriteReferenceComparison(const std::string& dir, const std::string& reference_dir,
+                                     const CompressionResult& reference, const CompressionResult& r);
+
 // A few lines for the terminal.
 std::string CompressionBrief(const CompressionResult& r,
                              const std::optional<CompressionResult>& half_speed);

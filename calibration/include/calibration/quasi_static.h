@@ -4,9 +4,11 @@
 // sparse LU of a coloured finite-difference Jacobian) finds the displacements and rotations of
 // every sphere that make all forces and moments vanish (quasi_static_system.h). Histories are
 // committed only after convergence. Bonds whose stress exceeds a criterion at the converged state
-// are broken one at a time, the most overstressed first, each followed by a new equilibrium at
-// the same platen position (the force drop is the recorded value). When Newton fails even with a
-// halved increment (unstable softening after the peak), the run stops there with a warning.
+// break; the break is followed by a few milliseconds of explicit dynamics (overshoot can break
+// more, quasi_static_relaxation.h) and a new equilibrium at the same platen position (the force
+// drop is the recorded value). When Newton fails (a snap-through after the peak), the path is
+// followed dynamically the same way; if no equilibrium is found even then, the relaxed state is
+// kept and counted (a warning), and after max_unconverged_in_a_row such increments the run stops.
 // docs/compression.md says why KINSOL and not CVODE, and what was measured.
 #pragma once
 
@@ -19,9 +21,12 @@ namespace bpm {
 struct QuasiStaticOptions {
   double force_tolerance = 1e-6;   // N, largest out-of-balance force (moments: this x 1 mm)
   double rolling_eps_rate = 1.7e-3;  // rad/s, regularisation of type A rolling friction
-  int max_cuts = 3;                // halvings of a platen increment before giving up
+  int max_cuts = 1;                // halvings of a platen increment before giving up
+  int continuation_steps = 30;     // pseudo-transient continuation steps at most
+  int max_unconverged_in_a_row = 20;
   int max_breaks_per_increment = 1000;
   int gmres_max_dim = 40;
+  int relax_steps = 2000;          // explicit steps (of CompressionOptions::dt) after a break
 };
 
 struct QuasiStaticDiagnostics {
@@ -33,6 +38,10 @@ struct QuasiStaticDiagnostics {
   long long newton_iterations = 0, linear_iterations = 0, preconditioner_setups = 0;
   int break_resolves = 0;               // equilibria re-solved after a bond broke
   int increment_cuts = 0;
+  int unconverged_increments = 0;       // ended relaxed but not in equilibrium (not recorded above)
+  int continuations = 0;                // solves that needed pseudo-transient continuation
+  int spheres_removed = 0;              // loose spheres taken out (no bond, no contact)
+  long long relaxation_steps = 0;       // explicit steps after breaks (in evaluations too)
   bool lost_equilibrium = false;        // Newton failed; the curve ends at lost_at_travel
   double lost_at_travel = 0.0;          // m
 };

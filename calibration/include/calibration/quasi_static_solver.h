@@ -33,6 +33,12 @@ class EquilibriumSolver {
   // y holds the solution on return. Does not commit. fresh_preconditioner: rebuild it first.
   EquilibriumStats Solve(std::vector<double>* y, bool fresh_preconditioner);
 
+  // Pseudo-transient continuation for when Newton alone fails (after a bond break, a sphere that
+  // must roll or slide far): solves R(y) - s K (y - y_ref) = 0 for a falling sequence of shifts
+  // s (K: the Jacobian's diagonal), each from the last solution, until the unshifted residual
+  // is an equilibrium; an implicit, damped relaxation. y: start on entry, result on return.
+  EquilibriumStats SolveWithContinuation(std::vector<double>* y, int max_steps);
+
   // Largest force and moment of a scaled residual vector (N, N m).
   void Norms(const std::vector<double>& residual, double* max_force, double* max_moment) const;
 

@@ -67,9 +67,18 @@ class QuasiStaticSystem {
   double BondOverstress(int b) const;
   int bond_count() const { return static_cast<int>(bonds_.size()); }
   bool bond_broken(int b) const { return bonds_[b].broken; }
-  void BreakBond(int b) { bonds_[b].broken = true; BuildCandidates(); }
+  int bond_i(int b) const { return bonds_[b].i; }
+  int bond_j(int b) const { return bonds_[b].j; }
+  void BreakBond(int b) { bonds_[b].broken = true; }
   int broken_bond_count() const;
+  // Takes out of the test every sphere left with no intact bond and touching nothing at the
+  // committed state (it would fall off the block); its unknowns then solve y = 0. Returns count.
+  int RemoveLooseSpheres();
+  int removed_count() const;
   double travel() const { return travel_; }
+  double mass(int i) const { return scene_.mass[i]; }
+  bool active(int i) const { return active_[i] != 0; }
+  double radius(int i) const { return scene_.radius[i]; }
   const std::vector<Vec3>& positions() const { return x_; }
   long long evaluations() const { return evaluations_; }
 
@@ -85,6 +94,7 @@ class QuasiStaticSystem {
   std::unordered_map<long long, ContactHistory> pair_hist_;  // key i * N + j
   std::vector<ContactHistory> wall_hist_;      // 2 per particle: bottom plate, platen
   std::vector<std::uint8_t> wall_touch_;
+  std::vector<std::uint8_t> active_;
   std::vector<std::array<int, 2>> candidates_;  // pairs that may touch during this increment
   std::vector<std::vector<int>> neighbours_;
   double candidate_margin_ = 0.0;
