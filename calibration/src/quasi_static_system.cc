@@ -91,17 +91,34 @@ double QuasiStaticSystem::BondOverstress(int b) const {
 }
 
 int QuasiStaticSystem::RemoveLooseSpheres() {
+  // Fragments (connected by intact bonds and touching pairs) that touch neither plate.
   const int n = size();
-  std::vector<std::uint8_t> held(n, 0);
+  std::vector<std::vector<int>> link(n);
   for (const auto& b : bonds_)
-    if (!b.broken) held[b.i] = held[b.j] = 1;
+    if (!b.broken && active_[b.i] && active_[b.j]) {
+      link[b.i].push_back(b.j);
+      link[b.j].push_back(b.i);
+    }
   for (const auto& [i, j] : candidates_) {
     const double rsum = scene_.radius[i] + scene_.radius[j];
-    if ((x_[j] - x_[i]).squaredNorm() < rsum * rsum && active_[i] && active_[j])
-      held[i] = held[j] = 1;
+    if ((x_[j] - x_[i]).squaredNorm() < rsum * rsum && active_[i] && active_[j]) {
+      link[i].push_back(j);
+      link[j].push_back(i);
+    }
   }
+  std::vector<std::uint8_t> held(n, 0);
+  std::vector<int> queue;
   for (int i = 0; i < n; ++i)
-    if (wall_touch_[2 * i] || wall_touch_[2 * i + 1]) held[i] = 1;
+    if (active_[i] && (wall_touch_[2 * i] || wall_touch_[2 * i + 1])) {
+      held[i] = 1;
+      queue.push_back(i);
+    }
+  for (std::size_t q = 0; q < queue.size(); ++q)
+    for (int j : link[queue[q]])
+      if (!held[j]) {
+        held[j] = 1;
+        queue.push_back(j);
+      }
   int removed = 0;
   for (int i = 0; i < n; ++i)
     if (active_[i] && !held[i]) {

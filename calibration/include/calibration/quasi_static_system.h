@@ -71,8 +71,9 @@ class QuasiStaticSystem {
   int bond_j(int b) const { return bonds_[b].j; }
   void BreakBond(int b) { bonds_[b].broken = true; }
   int broken_bond_count() const;
-  // Takes out of the test every sphere left with no intact bond and touching nothing at the
-  // committed state (it would fall off the block); its unknowns then solve y = 0. Returns count.
+  // Takes out of the test every fragment (spheres linked by intact bonds and touching pairs)
+  // that touches neither plate at the committed state: it falls off the block and has no
+  // equilibrium. Its unknowns then solve y = 0. Returns the number of spheres taken out.
   int RemoveLooseSpheres();
   int removed_count() const;
   double travel() const { return travel_; }
