@@ -27,7 +27,7 @@ struct CompressArgs {
   int threads = 0;
   std::uint64_t seed = 1;
   bool rate_check = false;
-  std::string taxt_export;
+  std::string taxt_export, reference;
   double noise_g = 0.0;
   std::uint64_t noise_seed = 1;
   long long checkpoint_every = 0;
@@ -45,7 +45,7 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--block", a->block, "Block file from `bpmcal block` (default: build one)")
       ->check(CLI::ExistingFile);
   sub->add_option("--seed", a->seed, "Seed of the block built when --block is not given");
-  sub->add_option("--method", a->method, "explicit | accelerated")->capture_default_str();
+  sub->add_option("--method", a->method, "explicit | accelerated | quasistatic")->capture_default_str();
   sub->add_option("--speed-factor", a->speed_factor, "Accelerated: platen speed multiplier");
   sub->add_option("--max-displacement", a->max_displacement_mm, "End after this platen travel (mm)");
   sub->add_flag("--rate-check", a->rate_check, "Accelerated: also run at half the speed and report "
@@ -55,6 +55,9 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--noise-g", a->noise_g, "Export: Gaussian force noise (grams, sd)");
   sub->add_option("--noise-seed", a->noise_seed, "Export: noise seed");
   sub->add_option("--threads", a->threads, "OpenMP threads (0: default)");
+  sub->add_option("--reference", a->reference, "Run folder of an earlier compress (e.g. the "
+                                               "explicit path): write comparison.json against it")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--out", a->out, "Output folder")->required();
   sub->add_option("--checkpoint-every", a->checkpoint_every,
                   "Write a checkpoint every N engine steps (0: never)");
@@ -68,7 +71,8 @@ void AddCompressCommand(CLI::App& app) {
                                                   : bpm::ReadCompressionConfig(a->config);
     if (a->method == "explicit") o.method = bpm::CompressionMethod::kExplicit;
     else if (a->method == "accelerated") o.method = bpm::CompressionMethod::kAccelerated;
-    else bpm::ThrowInput("--method: expected explicit or accelerated, got " + a->method);
+    else if (a->method == "quasistatic") o.method = bpm::CompressionMethod::kQuasiStatic;
+    else bpm::ThrowInput("--method: expected explicit, accelerated or quasistatic, got " + a->method);
     if (o.method == bpm::CompressionMethod::kAccelerated && o.speed_factor == 1.0)
       o.speed_factor = bpm::kDefaultSpeedFactor;
     if (a->speed_factor > 0) o.speed_factor = a->speed_factor;
@@ -88,6 +92,8 @@ void AddCompressCommand(CLI::App& app) {
     } else {
       block = bpm::LoadBlock(a->block);
     }
+    std::optional<bpm::CompressionResult> reference;
+    if (!a->reference.empty()) reference = bpm::ReadCompressionRun(a->reference);
     bpmcal::Progress progress("compress");
     auto report = [&](double f, const bpm::CompressionResult& r) {
       char msg[128];
@@ -145,7 +151,10 @@ void AddCompressCommand(CLI::App& app) {
     if (!a->taxt_export.empty())
       bpm::WriteSyntheticTaxt(a->taxt_export, r, a->noise_g, a->noise_seed,
                               "bpmcal " + bpmcal::CommandLine());
-    std::cout << bpm::CompressionBrief(r, half) << "compress: results in " << a->out << "\n";
+    std::cout << bpm::CompressionBrief(r, half);
+    if (reference)
+      std::cout << bpm::WriteReferenceComparison(a->out, a->reference, *reference, r);
+    std::cout << "compress: results in " << a->out << "\n";
   });
 }
 
