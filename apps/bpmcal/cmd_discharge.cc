@@ -3,6 +3,7 @@
 // (docs/discharge.md). Options may also come from a TOML/INI file given with --config (CLI11
 // config format: one `key = value` per long option name).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -59,6 +60,10 @@ void RunDischargeCommand(const DischargeArgs& a) {
               << bpm::CheckpointFolder(o.checkpoint.resume_dir).Latest().string() << "\n";
   std::string why;
   if (!o.IsValid(&why)) bpm::ThrowInput("discharge: " + why);
+  o.log = [](const std::string& line) {
+    if (!std::getenv("BPMCAL_QUIET") || line.rfind("warning", 0) == 0)
+      std::cerr << "discharge: " << line << "\n";
+  };
   bpmcal::Progress progress("discharge");
   const bpm::DischargeSummary s = bpm::RunDischarge(o, [&](const bpm::DischargeProgress& p) {
     char msg[200];

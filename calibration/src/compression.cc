@@ -87,9 +87,10 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   mats.AddMaterial(urea);
   mats.AddMaterial(paper::Steel());
   mats.AddMaterial(paper::Pla());
-  mats.SetInteraction(paper::UreaUrea());
-  mats.SetInteraction(paper::UreaSteel());
-  mats.SetInteraction(paper::UreaPla());
+  for (Interaction in : {paper::UreaUrea(), paper::UreaSteel(), paper::UreaPla()}) {
+    in.rolling_model = o.rolling_model;
+    mats.SetInteraction(in);
+  }
 
   SimulationOptions so;
   so.dt = o.dt * std::sqrt(density_scale);

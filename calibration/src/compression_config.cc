@@ -36,6 +36,11 @@ CompressionOptions ReadCompressionConfig(const std::string& path) {
   o.sample_displacement = r.Number("sample_displacement_mm", 0.005) * 1e-3;
   r.RequirePositive("sample_displacement_mm", o.sample_displacement);
   o.dt = r.Number("dt", 2e-6);
+  const std::string rolling = r.String("rolling_model", "type_a");
+  if (rolling == "type_a") o.rolling_model = RollingModel::kTypeA;
+  else if (rolling == "epsd") o.rolling_model = RollingModel::kEpsd;
+  else if (rolling == "none") o.rolling_model = RollingModel::kNone;
+  else r.Fail("rolling_model", "expected \"type_a\", \"epsd\" or \"none\", got \"" + rolling + "\"");
   r.RequirePositive("dt", o.dt);
   o.threads = static_cast<int>(r.Integer("threads", 0));
   o.gravity = r.Bool("gravity", true);

@@ -116,6 +116,14 @@ nlohmann::json DischargeSummary::ToJson() const {
           {"census", {{"in_discharger", census.in_discharger}, {"falling", census.falling},
                       {"landed", census.landed}, {"removed", census.removed}}},
           {"steps", steps},
+          {"dt_s", dt},
+          {"time_step", {{"rayleigh_s", time_step.rayleigh},
+                         {"hertz_s", time_step.hertz < 1e299 ? time_step.hertz : NAN},
+                         {"bond_limit_s", time_step.bond < 1e299 ? time_step.bond : NAN},
+                         {"reference_speed_m_per_s", time_step.reference_speed},
+                         {"recommended_s", time_step.recommended},
+                         {"dt_over_recommended", time_step.recommended > 0 ? dt / time_step.recommended : NAN}}},
+          {"warnings", warnings},
           {"wall_seconds", wall_seconds}};
 }
 
@@ -142,6 +150,19 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   DischargeSummary s;
   s.spheres = sim.particles().size();
   s.bonds_formed = static_cast<int>(sim.bonds().size());
+  // Stability check (physics.md §4): the limits of this scene at the fastest speed it starts with
+  // (the drop speed; the wheel's rim moves slower: 0.07 m/s at 21 r/min).
+  s.dt = o.dt;
+  s.time_step = sim.TimeStepLimits(std::max(o.block_drop_speed, 0.1));
+  if (o.log) o.log("time step: " + s.time_step.Report(o.dt));
+  if (o.dt > s.time_step.recommended) {
+    std::ostringstream w;
+    w << "dt = " << o.dt << " s exceeds the recommended " << s.time_step.recommended
+      << " s (min of 0.2 T_R, T_H/10 and the bond spring time sqrt(m/k)); the explicit "
+         "integration may be inaccurate or blow up (the run stops at once if it does)";
+    s.warnings.push_back(w.str());
+    if (o.log) o.log("warning: " + w.str());
+  }
 
   std::unique_ptr<RunWriter> writer;
   if (!o.out_dir.empty()) {

@@ -162,3 +162,33 @@ TEST(DischargeOptions, RejectsBadInput) {
 
 }  // namespace
 }  // namespace bpm
+
+namespace bpm {
+namespace {
+
+// The run reports the scene's time-step limits, and a step above the recommended one is warned
+// about (in metrics.json and through the log) before the first step.
+TEST(DischargeRun, ReportsTheTimeStepLimitsAndWarnsAboveTheRecommendedStep) {
+  DischargeOptions o = Small(1, 2e-4);
+  std::vector<std::string> lines;
+  o.log = [&](const std::string& l) { lines.push_back(l); };
+  const DischargeSummary ok = RunDischarge(o);
+  ASSERT_GT(ok.time_step.recommended, 0.0);
+  EXPECT_LE(o.dt, ok.time_step.recommended) << "the paper's 2e-6 s is inside the limits";
+  EXPECT_TRUE(ok.warnings.empty());
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines[0].find("Rayleigh"), std::string::npos) << lines[0];
+  const nlohmann::json j = ok.ToJson();
+  EXPECT_DOUBLE_EQ(j["time_step"]["recommended_s"].get<double>(), ok.time_step.recommended);
+
+  o.dt = 1.5 * ok.time_step.recommended;
+  lines.clear();
+  const DischargeSummary big = RunDischarge(o);
+  ASSERT_EQ(big.warnings.size(), 1u);
+  EXPECT_NE(big.warnings[0].find("exceeds the recommended"), std::string::npos) << big.warnings[0];
+  EXPECT_EQ(big.ToJson()["warnings"].size(), 1u);
+  EXPECT_NE(lines.back().find("warning"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bpm

@@ -16,6 +16,7 @@
 
 #include "bond_model/bond_law.h"
 #include "bond_model/checkpoint.h"
+#include "bond_model/material.h"
 #include "calibration/block.h"
 
 namespace bpm {
@@ -33,6 +34,9 @@ struct CompressionOptions {
   double drop_fraction = 0.0;           // if > 0: end when force < this x peak after the peak
   double sample_displacement = 5e-6;    // m of platen travel between recorded points
   double dt = 2e-6;                     // s (before density scaling)
+  // Rolling friction model of every granule interaction (Table 2's coefficients either way):
+  // EDEM's standard type A by default; EPSD or none to study its effect on slow tests.
+  RollingModel rolling_model = RollingModel::kTypeA;
   int threads = 0;
   bool gravity = true;
 

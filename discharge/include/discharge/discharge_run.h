@@ -52,6 +52,8 @@ struct DischargeOptions {
   CheckpointOptions checkpoint;                        // --checkpoint-every / --resume
   WheelOptions wheel;     // geometry (section and angle above override its fields)
   DischargerOptions discharger;
+  // Notices before the first step (the time-step limits; a warning when dt exceeds them).
+  std::function<void(const std::string&)> log;
   // For tests and tools: called on the built scene before the first step (may move spheres).
   std::function<void(struct DischargeScene&)> scene_hook;
 
@@ -95,6 +97,9 @@ struct DischargeSummary {
   std::vector<DischargeSample> samples;
   double wall_seconds = 0.0;
   long long steps = 0;
+  double dt = 0.0;                   // s, the step used
+  TimeStepReport time_step;          // the scene's limits (Simulation::TimeStepLimits)
+  std::vector<std::string> warnings; // e.g. dt above the recommended step
   nlohmann::json ToJson() const;     // metrics.json
   std::string BriefReport() const;
 };
