@@ -8,6 +8,7 @@
 #include "bond_model/toml_reader.h"
 #include "calibration/bond_file.h"
 #include "calibration/calibrate.h"
+#include "calibration/calibration_config.h"
 #include "calibration/calibration_report.h"
 #include "calibration/compression_config.h"
 #include "calibration/instrument_reader.h"
@@ -58,29 +59,6 @@ void ApplyStartScale(const std::string& s, bpm::BondParameters* b) {
   }
 }
 
-void ReadCalibrationConfig(const std::string& path, bpm::CalibrationOptions* o) {
-  const toml::table root = bpm::ParseTomlFile(path);
-  const toml::table* t = root["calibration"].as_table();
-  if (!t) return;
-  bpm::TomlTableReader r(*t, path, "[calibration]");
-  o->grid_points = static_cast<int>(r.Integer("grid_points", o->grid_points));
-  o->fd_step = r.Number("fd_step", o->fd_step);
-  o->max_iterations = static_cast<int>(r.Integer("max_iterations", o->max_iterations));
-  o->global_samples = static_cast<int>(r.Integer("global_samples", o->global_samples));
-  o->global_refine = static_cast<int>(r.Integer("global_refine", o->global_refine));
-  o->profiles = r.Bool("profiles", o->profiles);
-  const auto fit = r.StringArray("fit");
-  if (!fit.empty()) {
-    o->fit.clear();
-    for (const auto& f : fit) {
-      auto p = bpm::ParseBondParam(f);
-      if (!p) r.Fail("fit", "unknown parameter name '" + f + "'");
-      o->fit.push_back(*p);
-    }
-  }
-  r.Finish();
-}
-
 void AddCalibrateCommand(CLI::App& app) {
   auto a = std::make_shared<CalibrateArgs>();
   auto* sub = app.add_subcommand("calibrate", "Fit bond parameters to measured force-time curves "
@@ -109,7 +87,7 @@ void AddCalibrateCommand(CLI::App& app) {
     o.compression.speed_factor = bpm::kDefaultSpeedFactor;
     if (!a->config.empty()) {
       o.compression = bpm::ReadCompressionConfig(a->config);
-      ReadCalibrationConfig(a->config, &o);
+      bpm::ReadCalibrationConfig(a->config, &o);
     }
     if (a->fit != "all" || a->config.empty()) o.fit = ParseFitList(a->fit);
     ApplyStartScale(a->start_scale, &o.start);

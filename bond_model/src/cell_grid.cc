@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "bond_model/error.h"
 
 namespace bpm {
 
@@ -25,6 +28,14 @@ void CellGrid::Build(const std::vector<Vec3>& x, const std::vector<unsigned char
   if (!any) lo = hi = Vec3::Zero();
   cell_ = cell_size;
   const Vec3 ext = hi - lo;
+  // Without these the loop below never ends (a NaN or infinite extent never fits).
+  if (!ext.allFinite())
+    ThrowSimulation("neighbour grid: particle positions are not finite or span more than the "
+                    "range of a double (the simulation blew up)");
+  if (!(cell_size > 0.0) || !std::isfinite(cell_size))
+    throw Error(ErrorCategory::kInternal,
+                "CellGrid::Build: cell size must be a positive finite number, got " +
+                    std::to_string(cell_size));
   for (;;) {
     double cells = 1.0;
     for (int a = 0; a < 3; ++a) cells *= std::floor(ext[a] / cell_) + 1.0;

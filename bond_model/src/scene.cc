@@ -6,6 +6,8 @@
 
 #include "bond_model/bond_table.h"
 #include "bond_model/error.h"
+#include "bond_model/mesh_tools.h"
+#include "bond_model/scene_checks.h"
 #include "bond_model/stl.h"
 #include "bond_model/toml_reader.h"
 
@@ -32,8 +34,7 @@ void ReadSimulation(const toml::table& root, Scene* sc) {
   o.gravity = r.Vector("gravity", Vec3(0, 0, -9.81));
   sc->output_interval = r.Number("output_interval", 0.0);
   r.RequireNonNegative("output_interval", sc->output_interval);
-  o.threads = static_cast<int>(r.Integer("threads", 0));
-  if (o.threads < 0) r.Fail("threads", "must be >= 0 (0: OpenMP default)");
+  o.threads = r.IntegerInRange("threads", 0, 0, 4096);  // 0: OpenMP default
   const long long seed = r.Integer("seed", 0);
   if (seed < 0) r.Fail("seed", "must be >= 0");
   sc->seed = static_cast<std::uint64_t>(seed);
@@ -99,6 +100,8 @@ int MaterialIndex(TomlTableReader& r, const Scene& sc) {
   r.Fail("material", "unknown material \"" + name + "\"");
 }
 
+int LineOfTable(const toml::table& t) { return static_cast<int>(t.source().begin.line); }
+
 std::string Resolve(const std::string& base, const std::string& file) {
   std::filesystem::path p(file);
   return p.is_absolute() ? file : (std::filesystem::path(base) / p).string();
@@ -106,6 +109,10 @@ std::string Resolve(const std::string& base, const std::string& file) {
 
 // "id x y z" per line (metres), as ../shared/peers/*_positions.txt; '#' starts a comment.
 void ReadPositionsFile(const std::string& path, const ParticleSpec& proto, Scene* sc) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    ThrowInput(path + ": cannot open positions file (" +
+               (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file") + ")");
   std::ifstream in(path);
   if (!in) ThrowInput(path + ": cannot open positions file");
   std::string line;
@@ -117,10 +124,13 @@ void ReadPositionsFile(const std::string& path, const ParticleSpec& proto, Scene
     std::istringstream s(line);
     double id, x, y, z;
     if (!(s >> id)) continue;  // blank line
-    if (!(s >> x >> y >> z)) ThrowInputAt(path, lineno, "", "expected \"id x y z\" (m)");
+    std::string rest;
+    if (!(s >> x >> y >> z) || (s >> rest))
+      ThrowInputAt(path, lineno, "", "expected \"id x y z\" (m), four finite numbers");
     ParticleSpec p = proto;
     p.position = Vec3(x, y, z);
     sc->particles.push_back(p);
+    sc->particle_sources.push_back(Where(path, lineno));
   }
   if (sc->particles.empty()) ThrowInput(path + ": no particle positions found");
 }
@@ -136,7 +146,7 @@ void ReadParticles(const toml::table& root, const std::string& base, Scene* sc) 
     p.velocity = r.Vector("velocity", Vec3::Zero());
     p.angular_velocity = r.Vector("angular_velocity", Vec3::Zero());
     p.fixed = r.Bool("fixed", false);
-    p.group = static_cast<int>(r.Integer("group", -1));
+    p.group = r.IntegerInRange("group", -1, -1, 1 << 30);
     if (r.Has("positions_file")) {
       const std::string f = Resolve(base, r.String("positions_file", ""));
       r.Finish();
@@ -147,6 +157,8 @@ void ReadParticles(const toml::table& root, const std::string& base, Scene* sc) 
     p.position = r.RequiredVector("position");
     r.Finish();
     sc->particles.push_back(p);
+    sc->particle_sources.push_back(Where(sc->path, LineOfTable(*t)) + " [[particle]] #" +
+                                   std::to_string(k));
   }
   if (sc->particles.empty()) ThrowInputAt(sc->path, 1, "[[particle]]", "no particles given");
 }
@@ -181,6 +193,11 @@ void ReadWalls(const toml::table& root, const std::string& base, Scene* sc) {
       r.RequirePositive("stl_scale", scale);
       sc->input_files.push_back(f);
       w.mesh = std::make_shared<TriMesh>(ReadStl(f, scale));
+      // closed = true: the mesh must be a closed, outward-oriented surface (a wheel, a box).
+      if (r.Bool("closed", false)) {
+        const WatertightReport wt = CheckWatertight(*w.mesh);
+        if (!wt.OutwardClosed()) r.Fail("closed", f + ": the mesh is not closed: " + wt.Summary());
+      }
     } else {
       r.Fail("type", "expected \"plane\" or \"mesh\", got \"" + type + "\"");
     }
@@ -219,6 +236,7 @@ Scene ParseScene(const toml::table& root, const std::string& name, const std::st
   ReadWalls(root, base, &sc);
   ReadBonds(root, &sc);
   ReadOutput(root, &sc);
+  CheckSceneGeometry(sc);
   std::vector<int> used;
   auto use = [&](int m) {
     for (int u : used) if (u == m) return;

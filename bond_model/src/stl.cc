@@ -316,6 +316,11 @@ TriMesh WeldSoup(const Soup& soup, const std::string& name, const StlReadOptions
 }
 
 std::string ReadWholeFile(const std::filesystem::path& path) {
+  // A folder or a device (/dev/zero) would read as an error or forever: name it instead.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    ThrowInput(path.string() + ": cannot open STL file (" +
+               (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file") + ")");
   std::ifstream in(path, std::ios::binary);
   if (!in) ThrowInput(path.string() + ": cannot open STL file");
   std::ostringstream buffer;

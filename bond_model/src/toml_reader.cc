@@ -71,6 +71,14 @@ long long TomlTableReader::Integer(const std::string& key, long long fallback) {
   Fail(key, "expected an integer");
 }
 
+int TomlTableReader::IntegerInRange(const std::string& key, int fallback, int lo, int hi) {
+  const long long v = Integer(key, fallback);
+  if (v < lo || v > hi)
+    Fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                  "], got " + std::to_string(v));
+  return static_cast<int>(v);
+}
+
 bool TomlTableReader::Bool(const std::string& key, bool fallback) {
   const toml::node* n = Get(key);
   if (!n) return fallback;

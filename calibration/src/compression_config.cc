@@ -6,7 +6,10 @@
 namespace bpm {
 
 CompressionOptions ReadCompressionConfig(const std::string& path) {
-  const toml::table root = ParseTomlFile(path);
+  return ParseCompressionConfig(ParseTomlFile(path), path);
+}
+
+CompressionOptions ParseCompressionConfig(const toml::table& root, const std::string& path) {
   RequireKnownTopLevel(root, path, {"compression", "bonds", "calibration", "block"});
   CompressionOptions o;
   const toml::table* t = root["compression"].as_table();
@@ -35,7 +38,7 @@ CompressionOptions ReadCompressionConfig(const std::string& path) {
   r.RequirePositive("sample_displacement_mm", o.sample_displacement);
   o.dt = r.Number("dt", 2e-6);
   r.RequirePositive("dt", o.dt);
-  o.threads = static_cast<int>(r.Integer("threads", 0));
+  o.threads = r.IntegerInRange("threads", 0, 0, 4096);  // 0: OpenMP default
   o.gravity = r.Bool("gravity", true);
   r.Finish();
   return o;

@@ -16,6 +16,7 @@ struct Scene {
   SimulationOptions options;
   MaterialTable materials;
   std::vector<ParticleSpec> particles;
+  std::vector<std::string> particle_sources;  // "FILE:LINE" that gave particles[i] (messages)
   std::vector<Wall> walls;
   std::vector<std::string> input_files;  // the scene and every file it names (STL, positions)
   double duration = 0.0;            // s

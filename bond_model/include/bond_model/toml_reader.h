@@ -26,6 +26,8 @@ class TomlTableReader {
   double RequiredNumber(const std::string& key);
   std::optional<double> OptionalNumber(const std::string& key);
   long long Integer(const std::string& key, long long fallback);
+  // An integer in [lo, hi] (a count, a thread number), so that it fits an int.
+  int IntegerInRange(const std::string& key, int fallback, int lo, int hi);
   bool Bool(const std::string& key, bool fallback);
   std::string String(const std::string& key, const std::string& fallback);
   std::string RequiredString(const std::string& key);

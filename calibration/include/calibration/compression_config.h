@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include <toml++/toml.h>
+
 #include "calibration/compression.h"
 
 namespace bpm {
@@ -17,5 +19,7 @@ namespace bpm {
 inline constexpr double kDefaultSpeedFactor = 1200.0;
 
 CompressionOptions ReadCompressionConfig(const std::string& path);
+// The same from a parsed file (`path` names it in messages).
+CompressionOptions ParseCompressionConfig(const toml::table& root, const std::string& path);
 
 }  // namespace bpm

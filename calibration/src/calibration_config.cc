@@ -1,0 +1,42 @@
+#include "calibration/calibration_config.h"
+
+#include "bond_model/error.h"
+#include "bond_model/toml_reader.h"
+#include "calibration/bond_parameter_space.h"
+
+namespace bpm {
+
+void ReadCalibrationConfig(const std::string& path, CalibrationOptions* o) {
+  ParseCalibrationConfig(ParseTomlFile(path), path, o);
+}
+
+void ParseCalibrationConfig(const toml::table& root, const std::string& path,
+                            CalibrationOptions* o) {
+  const toml::node* n = root.get("calibration");
+  if (!n) return;
+  const toml::table* t = n->as_table();
+  if (!t) ThrowInputAt(path, static_cast<int>(n->source().begin.line), "calibration",
+                       "expected a table [calibration]");
+  TomlTableReader r(*t, path, "[calibration]");
+  o->grid_points = r.IntegerInRange("grid_points", o->grid_points, 5, 100000);
+  o->fd_step = r.Number("fd_step", o->fd_step);
+  r.RequireRange("fd_step", o->fd_step, 0.0, 1.0, true, true);
+  o->max_iterations = r.IntegerInRange("max_iterations", o->max_iterations, 1, 100000);
+  o->global_samples = r.IntegerInRange("global_samples", o->global_samples, 0, 100000);
+  o->global_refine = r.IntegerInRange("global_refine", o->global_refine, 1, 100000);
+  o->profiles = r.Bool("profiles", o->profiles);
+  const auto fit = r.StringArray("fit");
+  if (!fit.empty()) {
+    o->fit.clear();
+    for (const auto& f : fit) {
+      auto p = ParseBondParam(f);
+      if (!p) r.Fail("fit", "unknown parameter name '" + f + "'");
+      for (BondParam q : o->fit)
+        if (q == *p) r.Fail("fit", "parameter '" + f + "' listed twice");
+      o->fit.push_back(*p);
+    }
+  }
+  r.Finish();
+}
+
+}  // namespace bpm
