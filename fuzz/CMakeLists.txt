@@ -13,11 +13,14 @@ set(BPMCAL_FUZZ_SECONDS 5 CACHE STRING "Seconds each fuzz target runs in ctest")
 # name -> seed folders (besides fuzz/corpus/<name>)
 set(FUZZ_SEEDS_instrument ${CMAKE_SOURCE_DIR}/tests/data/instrument
                           ${CMAKE_SOURCE_DIR}/tests/data/broken/instrument)
-set(FUZZ_SEEDS_scene ${CMAKE_SOURCE_DIR}/tests/data/broken/scene)
+set(FUZZ_SEEDS_scene ${CMAKE_SOURCE_DIR}/tests/data/broken/scene
+                     ${CMAKE_SOURCE_DIR}/examples/01_two_sphere_impact
+                     ${CMAKE_SOURCE_DIR}/examples/02_bonded_pair)
 set(FUZZ_SEEDS_config ${CMAKE_SOURCE_DIR}/tests/data/broken/config
                       ${CMAKE_SOURCE_DIR}/experiments_data)
 set(FUZZ_SEEDS_stl ${CMAKE_SOURCE_DIR}/tests/data/broken/stl)
-set(FUZZ_SEEDS_doe_table ${CMAKE_SOURCE_DIR}/tests/data/broken/doe)
+set(FUZZ_SEEDS_doe_table ${CMAKE_SOURCE_DIR}/tests/data/broken/doe
+                         ${CMAKE_SOURCE_DIR}/experiments_data)
 
 foreach(name instrument scene config stl doe_table)
   set(target fuzz_${name})

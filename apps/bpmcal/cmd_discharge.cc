@@ -1,19 +1,20 @@
 // bpmcal discharge: drop fertilizer blocks into the spiral grooved-wheel discharger, turn the
 // wheel, lay the granules on the moving ground and write the run folder with metrics.json
-// (docs/discharge.md). Options may also come from a TOML/INI file given with --config (CLI11
-// config format: one `key = value` per long option name).
+// (docs/discharge.md). Options may also come from a TOML/INI file given with --config (one
+// `key = value` per long option name, config_file.h); the command line wins.
 #include <cstdio>
 #include <iostream>
 
 #include "bond_model/error.h"
 #include "command.h"
+#include "config_file.h"
 #include "discharge/discharge_run.h"
 #include "progress.h"
 
 namespace {
 
 struct DischargeArgs {
-  std::string bonds, block, section = "scoop", out;
+  std::string config, bonds, block, section = "scoop", out;
   double speed = 21.0, angle = 70.0, duration = 10.0, dt = 2e-6, ground_speed = 0.75;
   double zone_length = 0.2, zone_start = 0.0, drop_speed = 0.6, output_interval = 0.05;
   int blocks = 20, threads = 0, zones = 10, loose = 0;
@@ -21,7 +22,14 @@ struct DischargeArgs {
   bool no_frames = false;
 };
 
-void RunDischargeCommand(const DischargeArgs& a) {
+void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
+  if (!a.config.empty()) bpmcal::ApplyConfigFile(sub, a.config);
+  const std::pair<const char*, const std::string*> required[] = {
+      {"--bonds", &a.bonds}, {"--block", &a.block}, {"--out", &a.out}};
+  for (const auto& [name, value] : required)
+    if (value->empty())
+      bpm::ThrowInput(std::string("discharge: ") + name + " is required (on the command line or "
+                      "in the --config file)");
   bpm::DischargeOptions o;
   o.bonds = bpm::ReadBondTable(a.bonds);
   o.block_file = a.block;
@@ -58,11 +66,11 @@ void AddDischargeCommand(CLI::App& app) {
   auto a = std::make_shared<DischargeArgs>();
   auto* sub = app.add_subcommand(
       "discharge", "Simulate the spiral grooved-wheel discharger with bonded fertilizer blocks");
-  sub->set_config("--config", "", "TOML/INI file with any of these options");
+  sub->add_option("--config", a->config, "TOML/INI file with any of these options "
+                  "(key = value, long names without --)")->check(CLI::ExistingFile);
   sub->add_option("--bonds", a->bonds, "TOML file with a [bonds] table (calibrated.toml)")
-      ->required()->check(CLI::ExistingFile);
-  sub->add_option("--block", a->block, "Block HDF5 (bpmcal block)")->required()
       ->check(CLI::ExistingFile);
+  sub->add_option("--block", a->block, "Block HDF5 (bpmcal block)")->check(CLI::ExistingFile);
   sub->add_option("--speed", a->speed, "Wheel speed, r/min")->capture_default_str();
   sub->add_option("--section", a->section, "Groove section: arc, scoop, trapezoid")
       ->capture_default_str();
@@ -83,8 +91,8 @@ void AddDischargeCommand(CLI::App& app) {
   sub->add_option("--output-interval", a->output_interval, "Frame/sample interval, s")
       ->capture_default_str();
   sub->add_flag("--no-frames", a->no_frames, "Skip run.h5/run.xdmf");
-  sub->add_option("--out", a->out, "Run folder")->required();
-  sub->callback([a] { RunDischargeCommand(*a); });
+  sub->add_option("--out", a->out, "Run folder (required)");
+  sub->callback([a, sub] { RunDischargeCommand(sub, *a); });
 }
 
 }  // namespace

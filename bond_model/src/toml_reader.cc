@@ -1,6 +1,7 @@
 #include "bond_model/toml_reader.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "bond_model/error.h"
@@ -141,12 +142,25 @@ std::vector<std::string> TomlTableReader::StringArray(const std::string& key) {
   return out;
 }
 
+namespace {
+// Shortest round-trip text of a number for messages (std::to_string prints 1e-9 as 0.000000).
+std::string Shown(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  std::ostringstream shorter;
+  shorter.precision(6);
+  shorter << v;
+  return std::strtod(shorter.str().c_str(), nullptr) == v ? shorter.str() : s.str();
+}
+}  // namespace
+
 void TomlTableReader::RequirePositive(const std::string& key, double v) {
-  if (!(v > 0.0)) Fail(key, "must be > 0, got " + std::to_string(v));
+  if (!(v > 0.0)) Fail(key, "must be > 0, got " + Shown(v));
 }
 
 void TomlTableReader::RequireNonNegative(const std::string& key, double v) {
-  if (!(v >= 0.0)) Fail(key, "must be >= 0, got " + std::to_string(v));
+  if (!(v >= 0.0)) Fail(key, "must be >= 0, got " + Shown(v));
 }
 
 void TomlTableReader::RequireRange(const std::string& key, double v, double lo, double hi,

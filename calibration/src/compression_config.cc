@@ -19,8 +19,9 @@ CompressionOptions ParseCompressionConfig(const toml::table& root, const std::st
   if (method == "explicit") o.method = CompressionMethod::kExplicit;
   else if (method == "accelerated") o.method = CompressionMethod::kAccelerated;
   else r.Fail("method", "expected \"explicit\" or \"accelerated\", got \"" + method + "\"");
-  o.platen_speed = r.Number("speed_mm_per_min", 5.0) * 1e-3 / 60.0;
-  r.RequirePositive("speed_mm_per_min", o.platen_speed);
+  const double speed_mm_per_min = r.Number("speed_mm_per_min", 5.0);
+  r.RequirePositive("speed_mm_per_min", speed_mm_per_min);
+  o.platen_speed = speed_mm_per_min * 1e-3 / 60.0;
   o.speed_factor = r.Number("speed_factor", method == "accelerated" ? kDefaultSpeedFactor : 1.0);
   if (o.speed_factor < 1.0) r.Fail("speed_factor", "must be >= 1");
   o.density_scale = r.Number("density_scale", 1.0);
@@ -28,14 +29,17 @@ CompressionOptions ParseCompressionConfig(const toml::table& root, const std::st
   o.platen_material = r.String("platen", "steel");
   if (o.platen_material != "steel" && o.platen_material != "pla")
     r.Fail("platen", "expected \"steel\" or \"pla\"");
-  o.trigger_force = r.Number("trigger_force_g", 5.0) * 9.80665e-3;
-  r.RequireNonNegative("trigger_force_g", o.trigger_force);
-  o.max_displacement = r.Number("max_displacement_mm", 2.0) * 1e-3;
-  r.RequirePositive("max_displacement_mm", o.max_displacement);
+  const double trigger_g = r.Number("trigger_force_g", 5.0);
+  r.RequireNonNegative("trigger_force_g", trigger_g);
+  o.trigger_force = trigger_g * 9.80665e-3;
+  const double max_displacement_mm = r.Number("max_displacement_mm", 2.0);
+  r.RequirePositive("max_displacement_mm", max_displacement_mm);
+  o.max_displacement = max_displacement_mm * 1e-3;
   o.drop_fraction = r.Number("drop_fraction", 0.0);
   r.RequireRange("drop_fraction", o.drop_fraction, 0.0, 1.0, false, true);
-  o.sample_displacement = r.Number("sample_displacement_mm", 0.005) * 1e-3;
-  r.RequirePositive("sample_displacement_mm", o.sample_displacement);
+  const double sample_mm = r.Number("sample_displacement_mm", 0.005);
+  r.RequirePositive("sample_displacement_mm", sample_mm);
+  o.sample_displacement = sample_mm * 1e-3;
   o.dt = r.Number("dt", 2e-6);
   r.RequirePositive("dt", o.dt);
   o.threads = r.IntegerInRange("threads", 0, 0, 4096);  // 0: OpenMP default

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -30,6 +31,9 @@ struct BrokenCase {
   std::string message;  // must occur in the output
   int line = 0;         // in expected.tsv
 };
+
+// gtest prints the parameter of a failing test with this.
+void PrintTo(const BrokenCase& c, std::ostream* os) { *os << c.file; }
 
 std::vector<std::string> SplitTabs(const std::string& line) {
   std::vector<std::string> cells;
