@@ -302,7 +302,11 @@ struct CellKey {
 struct CellHash {
   std::size_t operator()(const CellKey& c) const {
     // Large odd multipliers (as in Teschner et al. 2003, "Optimized spatial hashing").
-    return static_cast<std::size_t>(c.i * 73856093LL ^ c.j * 19349663LL ^ c.k * 83492791LL);
+    // Unsigned: the keys of exact welding are raw coordinate bits, whose signed product
+    // overflows (undefined behaviour, found by fuzz/fuzz_stl).
+    const auto u = [](std::int64_t x) { return static_cast<std::uint64_t>(x); };
+    return static_cast<std::size_t>(u(c.i) * 73856093ULL ^ u(c.j) * 19349663ULL ^
+                                    u(c.k) * 83492791ULL);
   }
 };
 
@@ -337,7 +341,9 @@ int WeldVertices(TriMesh* mesh, double tolerance) {
       auto it = grid.find(home);
       if (it != grid.end()) found = it->second.front();
     } else {
-      const Vec3 c = ((p - origin) / tolerance).array().floor();
+      // Clamped so that the conversion to int64 (and home +- 1) stays defined for any
+      // tolerance; cells that far out only matter for absurd tolerances.
+      const Vec3 c = ((p - origin) / tolerance).array().floor().cwiseMax(-0x1p62).cwiseMin(0x1p62);
       home = {static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()),
               static_cast<std::int64_t>(c.z())};
       for (int di = -1; di <= 1 && found < 0; ++di) {

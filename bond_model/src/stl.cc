@@ -101,7 +101,7 @@ Soup ParseBinary(const std::string& bytes, const std::string& name, StlReadSumma
   for (std::uint64_t t = 0; t < n; ++t) {
     const char* facet = bytes.data() + kBinaryPreamble + kFacetBytes * t + 12;  // skip normal
     for (int k = 0; k < 3; ++k) {
-      const char* v = facet + 12 * k;
+      const char* v = facet + std::ptrdiff_t{12} * k;
       soup.corners.emplace_back(ReadF32(v), ReadF32(v + 4), ReadF32(v + 8));
     }
   }
@@ -287,7 +287,7 @@ TriMesh WeldSoup(const Soup& soup, const std::string& name, const StlReadOptions
                  StlReadSummary* summary) {
   TriMesh mesh;
   mesh.vertices.reserve(soup.corners.size());
-  for (const Vec3& c : soup.corners) mesh.vertices.push_back(options.scale * c);
+  for (const Vec3& c : soup.corners) mesh.vertices.emplace_back(options.scale * c);
   const int n = static_cast<int>(soup.facet_line.size());
   for (int t = 0; t < n; ++t) mesh.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
   summary->vertices_before_weld = static_cast<int>(mesh.vertices.size());
