@@ -22,7 +22,7 @@
 namespace {
 
 struct CompressArgs {
-  std::string config, bonds, block, out, method = "accelerated";
+  std::string config, bonds, block, out, method;  // method: empty = the config's, else accelerated
   double speed_mm_min = 5.0, speed_factor = 0.0, max_displacement_mm = 0.0;
   int threads = 0;
   std::uint64_t seed = 1;
@@ -45,7 +45,9 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--block", a->block, "Block file from `bpmcal block` (default: build one)")
       ->check(CLI::ExistingFile);
   sub->add_option("--seed", a->seed, "Seed of the block built when --block is not given");
-  sub->add_option("--method", a->method, "explicit | accelerated | quasistatic")->capture_default_str();
+  sub->add_option("--method", a->method,
+                  "explicit | accelerated | quasistatic (default: the --config file's method, "
+                  "else accelerated)");
   sub->add_option("--speed-factor", a->speed_factor, "Accelerated: platen speed multiplier");
   sub->add_option("--max-displacement", a->max_displacement_mm, "End after this platen travel (mm)");
   sub->add_flag("--rate-check", a->rate_check, "Accelerated: also run at half the speed and report "
@@ -69,10 +71,13 @@ void AddCompressCommand(CLI::App& app) {
   sub->callback([a] {
     bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
                                                   : bpm::ReadCompressionConfig(a->config);
-    if (a->method == "explicit") o.method = bpm::CompressionMethod::kExplicit;
-    else if (a->method == "accelerated") o.method = bpm::CompressionMethod::kAccelerated;
-    else if (a->method == "quasistatic") o.method = bpm::CompressionMethod::kQuasiStatic;
-    else bpm::ThrowInput("--method: expected explicit, accelerated or quasistatic, got " + a->method);
+    // The command line wins over the config file's method; without either: accelerated.
+    const std::string method = a->method.empty() && a->config.empty() ? "accelerated" : a->method;
+    if (method == "explicit") o.method = bpm::CompressionMethod::kExplicit;
+    else if (method == "accelerated") o.method = bpm::CompressionMethod::kAccelerated;
+    else if (method == "quasistatic") o.method = bpm::CompressionMethod::kQuasiStatic;
+    else if (!method.empty())
+      bpm::ThrowInput("--method: expected explicit, accelerated or quasistatic, got " + method);
     if (o.method == bpm::CompressionMethod::kAccelerated && o.speed_factor == 1.0)
       o.speed_factor = bpm::kDefaultSpeedFactor;
     if (a->speed_factor > 0) o.speed_factor = a->speed_factor;
