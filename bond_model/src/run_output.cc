@@ -79,6 +79,7 @@ nlohmann::json TimeStepJson(const Simulation& sim) {
           {"hertz_s", FiniteOrNull(r.hertz < 1e299 ? r.hertz : INFINITY)},
           {"bond_s", FiniteOrNull(r.bond < 1e299 ? r.bond : INFINITY)},
           {"recommended_s", FiniteOrNull(r.recommended)},
+          {"bond_network_s", FiniteOrNull(r.bond_network)},
           {"reference_speed_m_s", r.reference_speed},
           {"report", r.Report(sim.options().dt)}};
 }

@@ -89,9 +89,35 @@ TimeStepReport Simulation::TimeStepLimits(double reference_speed) const {
     for (int i = 0; i < p_.size(); ++i)
       r.bond = std::min(r.bond, bond_limit(p_.mass[i], p_.radius[i],
                                            bp.DiskRadius(p_.radius[i], p_.radius[i])));
-  // Verlet is stable up to dt = 2 sqrt(m/k); the recommendation keeps a factor 2 below that
-  // (bond / 0.2), the report also gives the accurate 0.2 sqrt(m/k) of physics.md §4.
-  r.recommended = std::min({0.2 * r.rayleigh, r.hertz / 10.0, r.bond / 0.2});
+  // The bonded network: per sphere, the Gershgorin row sums of the translational and rotational
+  // stiffness (each bond adds k to the diagonal and -k off it: 2 k per bond).
+  r.bond_network = 1e300;
+  if (!bonds_.empty()) {
+    std::vector<double> kt(p_.size(), 0.0), kr(p_.size(), 0.0);
+    for (const auto& b : bonds_) {
+      if (b.broken || !p_.active[b.i] || !p_.active[b.j]) continue;
+      const BondSection s(b.disk_radius);
+      const double kn = bp.normal_stiffness_per_area * s.area;
+      const double ks = bp.shear_stiffness_per_area * s.area;
+      const double kb = bp.normal_stiffness_per_area * s.moment_of_inertia;
+      kt[b.i] += 2.0 * std::max(kn, ks);
+      kt[b.j] += 2.0 * std::max(kn, ks);
+      kr[b.i] += 2.0 * (kb + ks * p_.radius[b.i] * p_.radius[b.i]);
+      kr[b.j] += 2.0 * (kb + ks * p_.radius[b.j] * p_.radius[b.j]);
+    }
+    double w2 = 0.0;
+    for (int i = 0; i < p_.size(); ++i) {
+      if (kt[i] <= 0.0) continue;
+      const double ip = 0.4 * p_.mass[i] * p_.radius[i] * p_.radius[i];
+      w2 = std::max({w2, kt[i] / p_.mass[i], kr[i] / ip});
+    }
+    if (w2 > 0.0) r.bond_network = 2.0 / std::sqrt(w2);
+  }
+  // Verlet is stable up to dt = 2 sqrt(m/k) for one spring; the recommendation keeps a factor 2
+  // below that (bond / 0.2) and inside the network bound (measured on the shipped block, accelerated
+  // compression: 3e-6 s keeps the first fracture within 2 %, 4e-6 s breaks the block early,
+  // docs/discharge.md); the report also gives the accurate 0.2 sqrt(m/k) of physics.md §4.
+  r.recommended = std::min({0.2 * r.rayleigh, r.hertz / 10.0, r.bond / 0.2, r.bond_network});
   return r;
 }
 
@@ -104,6 +130,8 @@ std::string TimeStepReport::Report(double dt) const {
     s << "; Hertz contact time at " << reference_speed << " m/s = " << hertz << " s ("
       << hertz / dt << " steps)";
   if (bond < 1e299) s << "; bond limit 0.2 sqrt(m/k) = " << bond << " s";
+  if (bond_network < 1e299) s << "; bonded-network stability bound = " << bond_network << " s";
+  s << "; recommended <= " << recommended << " s";
   return s.str();
 }
 

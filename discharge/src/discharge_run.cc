@@ -121,6 +121,7 @@ nlohmann::json DischargeSummary::ToJson() const {
                          {"hertz_s", time_step.hertz < 1e299 ? time_step.hertz : NAN},
                          {"bond_limit_s", time_step.bond < 1e299 ? time_step.bond : NAN},
                          {"reference_speed_m_per_s", time_step.reference_speed},
+                         {"bond_network_s", time_step.bond_network < 1e299 ? time_step.bond_network : NAN},
                          {"recommended_s", time_step.recommended},
                          {"dt_over_recommended", time_step.recommended > 0 ? dt / time_step.recommended : NAN}}},
           {"warnings", warnings},

@@ -69,7 +69,13 @@ TEST(TimeStepLimits, PaperGranuleRayleighTimeAndBondLimit) {
   EXPECT_NEAR(t_b, 6.2e-6, 0.1e-6);
   // Recommended: min(0.2 T_R, T_H/10, min spring time): Verlet is stable below twice the
   // spring time, so the paper's 2e-6 s is recommended-safe while it exceeds 0.2 x 6.2e-6 s.
-  EXPECT_DOUBLE_EQ(r.recommended, std::min({0.2 * r.rayleigh, r.hertz / 10, r.bond / 0.2}));
+  // Bonded network (Gershgorin): each sphere has one bond, so omega_max^2 = max(2 S_n A / m,
+  // 2 (S_n I + S_t A R^2) / I_p) and the bound is 2 / omega_max.
+  const double kr = 3e9 * inertia + 2e8 * area * kR * kR;
+  const double w2 = std::max(2 * kn / Mass(), 2 * kr / ip);
+  EXPECT_NEAR(r.bond_network, 2 / std::sqrt(w2), 1e-12 * r.bond_network);
+  EXPECT_DOUBLE_EQ(r.recommended, std::min({0.2 * r.rayleigh, r.hertz / 10, r.bond / 0.2,
+                                            r.bond_network}));
   EXPECT_GE(r.recommended, 2e-6);
   // Hertz contact time of two granules at 1 m/s: 2.87 (m*^2 / (R* E*^2 v))^(1/5).
   const double e_star = kE / (2 * (1 - kNu * kNu));

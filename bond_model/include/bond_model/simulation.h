@@ -55,8 +55,13 @@ struct TimeStepReport {
   double rayleigh = 0.0;     // s, Rayleigh time of the smallest sphere
   double hertz = 0.0;        // s, Hertz contact duration at the reference speed
   double bond = 0.0;         // s, 0.1-0.2 sqrt(m/k) style bond limit (inf if no bonds)
+  // s, Verlet stability bound of the bonded network (inf if no bonds): dt < 2 / omega_max with
+  // omega_max^2 <= max_i 2 sum_bonds(i) k / m_i (translation, k = S_n A) or / I_i (rotation,
+  // k = S_n I + S_t A R_i^2): Gershgorin's bound on the stiffness matrix, so a lower bound of the
+  // true critical step. A sphere with many bonds lowers it by sqrt(bond count).
+  double bond_network = 0.0;
   double reference_speed;    // m/s, the impact speed used for `hertz`
-  double recommended = 0.0;  // s, min(0.2 T_R, T_H/10, bond limit)
+  double recommended = 0.0;  // s, min(0.2 T_R, T_H/10, bond spring time, bond_network)
   std::string Report(double dt) const;
 };
 
