@@ -33,8 +33,7 @@ TEST(CalibrateCli, TwoMpiRanksGiveTheSameFitAsOneProcess) {
   const fs::path dir = FreshDir("calibrate_cli_", "mpi");
   std::string log;
   ASSERT_EQ(RunBpmcal("", Args(dir / "one"), dir, &log), 0) << log;
-  ASSERT_EQ(RunBpmcal("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-                      "mpirun --oversubscribe -n 2 ",
+  ASSERT_EQ(RunBpmcal(bpm::testing::kTwoMpiRanks,
                       Args(dir / "two"), dir, &log),
             0)
       << log;

@@ -124,8 +124,7 @@ TEST(DoeRunCli, TwoMpiRanksGiveTheSameResultsAsOneProcess) {
   const fs::path plan = WritePlan(dir, kPlan);
   std::string log;
   ASSERT_EQ(RunBpmcal("", RunArgs(plan, dir / "one"), dir, &log), 0) << log;
-  ASSERT_EQ(RunBpmcal("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-                      "mpirun --oversubscribe -n 2 ",
+  ASSERT_EQ(RunBpmcal(bpm::testing::kTwoMpiRanks,
                       RunArgs(plan, dir / "two"), dir, &log),
             0)
       << log;

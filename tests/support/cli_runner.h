@@ -32,6 +32,13 @@ inline int RunBpmcal(const std::string& prefix, const std::string& args,
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The launcher prefix for two local MPI ranks (root allowed, as in CI). Leak detection is off for
+// the ranks under the sanitizer build: OpenMPI's own plugins leak at exit (scripts/lsan.supp
+// cannot name their frames); every other sanitizer check stays on.
+inline const std::string kTwoMpiRanks =
+    "ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" OMPI_ALLOW_RUN_AS_ROOT=1 "
+    "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 2 ";
+
 inline int RunBpmcal(const std::string& args, const std::filesystem::path& dir, std::string* output) {
   return RunBpmcal("", args, dir, output);
 }
