@@ -16,6 +16,7 @@
 #include "calibration/compression_config.h"
 #include "calibration/compression_report.h"
 #include "calibration/synthetic_curve.h"
+#include "checkpoint_args.h"
 #include "command.h"
 #include "progress.h"
 
@@ -30,8 +31,7 @@ struct CompressArgs {
   std::string taxt_export, reference;
   double noise_g = 0.0;
   std::uint64_t noise_seed = 1;
-  long long checkpoint_every = 0;
-  std::string checkpoint_dir, resume;
+  bpmcal::CheckpointArgs checkpoint;
 };
 
 void AddCompressCommand(CLI::App& app) {
@@ -61,13 +61,7 @@ void AddCompressCommand(CLI::App& app) {
                                                "explicit path): write comparison.json against it")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--out", a->out, "Output folder")->required();
-  sub->add_option("--checkpoint-every", a->checkpoint_every,
-                  "Write a checkpoint every N engine steps (0: never)");
-  sub->add_option("--checkpoint-dir", a->checkpoint_dir,
-                  "Checkpoint folder (default: OUT/checkpoint)");
-  sub->add_option("--resume", a->resume,
-                  "Carry on from the latest checkpoint in this folder (same inputs and options)")
-      ->check(CLI::ExistingDirectory);
+  a->checkpoint.Add(sub);
   sub->callback([a] {
     bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
                                                   : bpm::ReadCompressionConfig(a->config);
@@ -107,15 +101,7 @@ void AddCompressCommand(CLI::App& app) {
                     r.force_N.empty() ? 0.0 : r.force_N.back(), r.peak_force);
       progress.Update(f, msg);
     };
-    if (a->checkpoint_every < 0) bpm::ThrowInput("--checkpoint-every: expected >= 0 steps");
-    bpm::CheckpointOptions ck;
-    ck.every_steps = a->checkpoint_every;
-    ck.dir = a->checkpoint_dir.empty() ? std::filesystem::path(a->out) / "checkpoint"
-                                       : std::filesystem::path(a->checkpoint_dir);
-    ck.resume_dir = a->resume;
-    if (ck.resuming())
-      std::cerr << "compress: resumed from "
-                << bpm::CheckpointFolder(ck.resume_dir).Latest().string() << "\n";
+    const bpm::CheckpointOptions ck = a->checkpoint.Options(a->out, "compress");
     const bpm::CompressionResult r = bpm::RunCompression(block, bonds, o, report, ck);
     progress.Done();
     std::optional<bpm::CompressionResult> half;

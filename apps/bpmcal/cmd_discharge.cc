@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "bond_model/error.h"
+#include "checkpoint_args.h"
 #include "command.h"
 #include "config_file.h"
 #include "discharge/discharge_run.h"
@@ -23,8 +24,7 @@ struct DischargeArgs {
   int blocks = 20, threads = 0, zones = 10, loose = 0;
   unsigned long long seed = 1;
   bool no_frames = false;
-  long long checkpoint_every = 0;
-  std::string checkpoint_dir, resume;
+  bpmcal::CheckpointArgs checkpoint;
 };
 
 void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
@@ -58,14 +58,7 @@ void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
   std::istringstream words(bpmcal::CommandLine());
   for (std::string w; words >> w;) o.command_line.push_back(w);
   o.bonds_file = a.bonds;
-  if (a.checkpoint_every < 0) bpm::ThrowInput("--checkpoint-every: expected >= 0 steps");
-  o.checkpoint.every_steps = a.checkpoint_every;
-  o.checkpoint.dir = a.checkpoint_dir.empty() ? std::filesystem::path(a.out) / "checkpoint"
-                                              : std::filesystem::path(a.checkpoint_dir);
-  o.checkpoint.resume_dir = a.resume;
-  if (o.checkpoint.resuming())
-    std::cerr << "discharge: resumed from "
-              << bpm::CheckpointFolder(o.checkpoint.resume_dir).Latest().string() << "\n";
+  o.checkpoint = a.checkpoint.Options(a.out, "discharge");
   std::string why;
   if (!o.IsValid(&why)) bpm::ThrowInput("discharge: " + why);
   o.log = [](const std::string& line) {
@@ -113,13 +106,7 @@ void AddDischargeCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-frames", a->no_frames, "Skip run.h5/run.xdmf");
   sub->add_option("--out", a->out, "Run folder (required)");
-  sub->add_option("--checkpoint-every", a->checkpoint_every,
-                  "Write a checkpoint every N engine steps (0: never)");
-  sub->add_option("--checkpoint-dir", a->checkpoint_dir,
-                  "Checkpoint folder (default: OUT/checkpoint)");
-  sub->add_option("--resume", a->resume,
-                  "Carry on from the latest checkpoint in this folder (same inputs and options)")
-      ->check(CLI::ExistingDirectory);
+  a->checkpoint.Add(sub);
   sub->callback([a, sub] { RunDischargeCommand(sub, *a); });
 }
 

@@ -6,10 +6,26 @@
 #include <H5Cpp.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "bond_model/error.h"
 #include "bond_model/vec.h"
+
+namespace bpm {
+
+// Runs an HDF5 action; an H5::Exception becomes bpm::Error kIo naming the file.
+template <class F>
+void H5Call(const std::filesystem::path& file, const F& action) {
+  try {
+    action();
+  } catch (const H5::Exception& e) {
+    ThrowIo("cannot write " + file.string() + ": " + e.getFuncName() + ": " + e.getDetailMsg());
+  }
+}
+
+}  // namespace bpm
 
 namespace bpm::h5 {
 

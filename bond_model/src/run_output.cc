@@ -24,16 +24,6 @@ constexpr const char* kRunXdmf = "run.xdmf";
 constexpr const char* kSummary = "summary.json";
 constexpr const char* kManifest = "manifest.json";
 
-// Runs an HDF5 action; an H5::Exception becomes bpm::Error kIo naming the file.
-template <class F>
-void H5Call(const std::filesystem::path& file, const F& action) {
-  try {
-    action();
-  } catch (const H5::Exception& e) {
-    ThrowIo("cannot write " + file.string() + ": " + e.getFuncName() + ": " + e.getDetailMsg());
-  }
-}
-
 // HDF5-safe, unique group names for the walls: the name with every character outside
 // [A-Za-z0-9_.-] replaced by '_', "wall<k>" when empty, "_<k>" appended to repeats.
 std::vector<std::string> WallKeys(const std::vector<Wall>& walls) {

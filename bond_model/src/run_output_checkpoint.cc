@@ -17,16 +17,6 @@ namespace {
 
 constexpr const char* kRunH5 = "run.h5";
 
-// Runs an HDF5 action; an H5::Exception becomes bpm::Error kIo naming the file.
-template <class F>
-void H5Call(const std::filesystem::path& file, const F& action) {
-  try {
-    action();
-  } catch (const H5::Exception& e) {
-    ThrowIo("cannot write " + file.string() + ": " + e.getFuncName() + ": " + e.getDetailMsg());
-  }
-}
-
 }  // namespace
 
 // ---- RunH5Writer -------------------------------------------------------------------------

@@ -118,13 +118,15 @@ inline void ExpectSameFolder(
     if (!b.count(f)) continue;
     const std::string x = ReadAll(ref / f), y = ReadAll(other / f);
     bool json = false;
-    for (const auto& [name, keys] : json_skip)
+    for (const auto& [name, keys] : json_skip) {
       if (name == f) {
         json = true;
         EXPECT_EQ(JsonWithout(x, keys), JsonWithout(y, keys)) << f << " differs";
       }
-    if (!json) EXPECT_TRUE(x == y) << f << " differs (" << x.size() << " vs " << y.size()
-                                   << " bytes)";
+    }
+    if (!json) {
+      EXPECT_TRUE(x == y) << f << " differs (" << x.size() << " vs " << y.size() << " bytes)";
+    }
   }
 }
 
