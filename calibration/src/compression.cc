@@ -10,6 +10,7 @@
 #include "calibration/compression_checkpoint.h"
 #include "calibration/quasi_static.h"
 
+#include "trigger.h"
 namespace bpm {
 
 bool CompressionOptions::IsValid(std::string* error) const {
@@ -159,15 +160,7 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
     if (sim.step_count() % sample_steps != 0) continue;
     const double travel = v * sim.time();
     const double f = sim.wall_loads()[platen_id].force.z();
-    if (travel_at_trigger < 0.0) {
-      if (f <= o.trigger_force) {
-        if (travel > 0.5 * block.height())
-          ThrowSimulation("compression: the platen travelled half the block height without "
-                          "reaching the trigger force");
-        continue;
-      }
-      travel_at_trigger = travel;
-    }
+    if (!PassedTrigger(travel, f, o.trigger_force, block.height(), &travel_at_trigger)) continue;
     const double d = travel - travel_at_trigger;
     r.displacement_m.push_back(d);
     r.time_s.push_back(d / real_speed);  // the instrument's time axis

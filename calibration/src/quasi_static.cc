@@ -13,6 +13,7 @@
 #include "calibration/quasi_static_solver.h"
 #include "calibration/quasi_static_system.h"
 
+#include "trigger.h"
 namespace bpm {
 namespace {
 
@@ -211,15 +212,7 @@ CompressionResult RunQuasiStaticCompression(const Block& block, const BondParame
     std::vector<double> zero(system.unknowns(), 0.0);
     system.BeginIncrement(system.travel(), pseudo_time);
     const double f = system.Residual(zero.data(), res.data());
-    if (travel_at_trigger < 0.0) {
-      if (f <= o.trigger_force) {
-        if (travel > 0.5 * block.height())
-          ThrowSimulation("compression: the platen travelled half the block height without "
-                          "reaching the trigger force");
-        continue;
-      }
-      travel_at_trigger = travel;
-    }
+    if (!PassedTrigger(travel, f, o.trigger_force, block.height(), &travel_at_trigger)) continue;
     const double d = travel - travel_at_trigger;
     r.displacement_m.push_back(d);
     r.time_s.push_back(d / o.platen_speed);
