@@ -1,0 +1,97 @@
+// Discharge bench (issue 5): the wall time of the paper's discharge case, 20 blocks of the
+// shipped block (3 640 bonded spheres) at dt = 2 us, Table 1 bonds, 21 r/min, scoop, 70 deg.
+// Prints figures; asserts nothing. The 1-thread run is the baseline of the same invocation.
+//
+//   bench_discharge quick [SECONDS]   SECONDS simulated (default 0.01 = 5 000 steps) on 1 and on
+//                                     2 threads: steps/s, sphere-steps/s, the 2-thread speed-up,
+//                                     and the 10-s wall time extrapolated at constant cost
+//   bench_discharge full [THREADS]    the paper's 10 s on THREADS (default 2) threads: hours;
+//                                     progress on stderr, the wall time at the end
+//
+// The quick figure is taken while the blocks fall into the box (no wheel contacts yet), and the
+// extrapolation keeps all 3 640 spheres for 10 s although landed granules leave the scene; both
+// are stated beside the figure. Compare figures only within one invocation: the machines are
+// shared and noisy.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "bond_model/paper_defaults.h"
+#include "discharge/discharge_run.h"
+
+using namespace bpm;
+
+namespace {
+
+DischargeOptions PaperCase(double duration, int threads) {
+  DischargeOptions o;
+  o.block_file = std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5";
+  o.bonds = paper::Table1Bonds();
+  o.duration = duration;
+  o.threads = threads;
+  o.write_frames = false;
+  o.output_interval = duration / 4;
+  return o;  // out_dir empty: nothing written
+}
+
+struct Timed {
+  DischargeSummary summary;
+  double wall = 0.0;
+};
+
+Timed Run(const DischargeOptions& o, bool progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed t;
+  t.summary = RunDischarge(o, [&](const DischargeProgress& p) {
+    if (progress)
+      std::fprintf(stderr, "\r  t = %.3f of %.1f s, %.0f steps/s, about %.0f s left, %d landed, %d broken   ",
+                   p.time, p.duration, p.steps_per_second, p.seconds_left, p.landed, p.broken_bonds);
+  });
+  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (progress) std::fprintf(stderr, "\n");
+  return t;
+}
+
+void Print(const char* label, const Timed& t) {
+  const double sps = t.summary.steps / t.wall;
+  std::printf("%-10s %8lld steps  %8.1f s wall  %8.1f steps/s  %.3g sphere-steps/s  (%d spheres, %d bonds, %d broken, %d landed)\n",
+              label, t.summary.steps, t.wall, sps, sps * t.summary.spheres, t.summary.spheres,
+              t.summary.bonds_formed, t.summary.bonds_broken, t.summary.census.landed);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string what = argc > 1 ? argv[1] : "quick";
+  if (what == "quick") {
+    const double seconds = argc > 2 ? std::atof(argv[2]) : 0.01;
+    const Timed one = Run(PaperCase(seconds, 1), false);
+    Print("1 thread", one);
+    const Timed two = Run(PaperCase(seconds, 2), false);
+    Print("2 threads", two);
+    const double steps_10s = 10.0 / PaperCase(seconds, 1).dt;
+    const double wall1 = one.wall / one.summary.steps * steps_10s;
+    const double wall2 = two.wall / two.summary.steps * steps_10s;
+    std::printf("2-thread speed-up (same run): %.2fx\n", one.wall / two.wall);
+    std::printf("paper case, 10 s at dt = 2 us (%.0f steps), extrapolated at this cost: %.0f s on 1 thread, "
+                "%.0f s on 2 threads = %.1fx the 1800 s target\n",
+                steps_10s, wall1, wall2, wall2 / 1800.0);
+    std::printf("(measured while the blocks fall, before wheel contacts; all spheres kept for 10 s)\n");
+    const bool same = one.summary.bonds_broken == two.summary.bonds_broken &&
+                      one.summary.census.in_discharger == two.summary.census.in_discharger &&
+                      one.summary.mean_wheel_torque == two.summary.mean_wheel_torque;
+    std::printf("1 and 2 threads give the same summary: %s\n", same ? "yes" : "NO");
+    return 0;
+  }
+  if (what == "full") {
+    const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
+    const Timed t = Run(PaperCase(10.0, threads), true);
+    Print(threads == 1 ? "1 thread" : "threads", t);
+    std::printf("paper case wall time: %.0f s on %d threads = %.2fx the 1800 s target\n%s", t.wall,
+                threads, t.wall / 1800.0, t.summary.BriefReport().c_str());
+    return 0;
+  }
+  std::fprintf(stderr, "usage: bench_discharge quick [SECONDS] | full [THREADS]\n");
+  return 2;
+}
