@@ -193,17 +193,21 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   return r;
 }
 
-CurveDifference CompareCurves(const CompressionResult& a, const CompressionResult& b) {
-  CurveDifference d;
+double RmsDifferenceUpTo(const CompressionResult& a, const CompressionResult& b, double end_m) {
   double sum = 0.0;
   int n = 0;
   for (std::size_t k = 0; k < a.displacement_m.size(); ++k) {
-    if (a.displacement_m[k] > a.displacement_at_peak) break;
+    if (a.displacement_m[k] > end_m) break;
     const double fb = Interpolate(b.displacement_m, b.force_N, a.displacement_m[k]);
     sum += (a.force_N[k] - fb) * (a.force_N[k] - fb);
     ++n;
   }
-  d.rms_before_peak = n > 0 && a.peak_force > 0 ? std::sqrt(sum / n) / a.peak_force : 0.0;
+  return n > 0 ? std::sqrt(sum / n) : 0.0;
+}
+
+CurveDifference CompareCurves(const CompressionResult& a, const CompressionResult& b) {
+  CurveDifference d;
+  d.rms_before_peak = a.peak_force > 0 ? RmsDifferenceUpTo(a, b, a.displacement_at_peak) / a.peak_force : 0.0;
   d.peak = a.peak_force > 0 ? std::abs(b.peak_force - a.peak_force) / a.peak_force : 0.0;
   return d;
 }

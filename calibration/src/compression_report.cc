@@ -13,6 +13,7 @@
 #include "bond_model/version.h"
 #include "calibration/bond_file.h"
 #include "calibration/delimited_text.h"
+#include "calibration/staged_fit.h"
 
 namespace bpm {
 namespace {
@@ -176,12 +177,46 @@ std::string WriteReferenceComparison(const std::string& dir, const std::string& 
   j["wall_time_ratio"] = r.wall_time > 0 ? ref.wall_time / r.wall_time : 0.0;
   j["reference_steps"] = ref.steps;
   j["steps"] = r.steps;
+  // The first fracture (the staged calibration's strength feature, staged_fit.h: 5-sample moving
+  // average, 10 % drop): the peak of a test that ends at the break, as a texture analyser's
+  // break detection does; the full-curve peak above comes from the crushing after it.
+  constexpr int kWindow = 5;
+  constexpr double kDrop = 0.1;
+  const StrengthFeature fa = FindStrengthFeature(ref.force_N, kWindow, kDrop);
+  const StrengthFeature fb = FindStrengthFeature(r.force_N, kWindow, kDrop);
+  const bool both = fa.fracture && fb.fracture && fa.force > 0;
+  nlohmann::json ff;
+  ff["moving_average_samples"] = kWindow;
+  ff["drop_fraction"] = kDrop;
+  ff["reference_found"] = fa.fracture;
+  ff["found"] = fb.fracture;
+  if (fa.fracture) {
+    ff["reference_force_N"] = fa.force;
+    ff["reference_displacement_mm"] = ref.displacement_m[fa.index] * 1e3;
+  }
+  if (fb.fracture) {
+    ff["force_N"] = fb.force;
+    ff["displacement_mm"] = r.displacement_m[fb.index] * 1e3;
+  }
+  if (both) {
+    ff["force_ratio"] = fb.force / fa.force;
+    ff["rms_difference_before_of_fracture"] =
+        RmsDifferenceUpTo(ref, r, ref.displacement_m[fa.index]) / fa.force;
+  }
+  j["first_fracture"] = ff;
   WriteTextAtomically(std::filesystem::path(dir) / "comparison.json", j.dump(2) + "\n");
   std::ostringstream s;
   s.precision(4);
   s << "compress: vs " << ref.method << " reference: RMS difference before peak "
     << 100 * d.rms_before_peak << " % of peak, peak ratio " << j["peak_ratio"].get<double>()
     << ", wall time " << j["wall_time_ratio"].get<double>() << "x faster\n";
+  if (both)
+    s << "compress: first fracture " << fb.force << " N at " << ff["displacement_mm"].get<double>()
+      << " mm vs " << fa.force << " N at " << ff["reference_displacement_mm"].get<double>()
+      << " mm (ratio " << ff["force_ratio"].get<double>() << "), RMS difference before it "
+      << 100 * ff["rms_difference_before_of_fracture"].get<double>() << " % of it\n";
+  else
+    s << "compress: first fracture not found in " << (fa.fracture ? "this run" : "the reference") << "\n";
   return s.str();
 }
 

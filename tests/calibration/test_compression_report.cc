@@ -2,8 +2,11 @@
 // and a damaged curve is bad input naming the file, line and field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "bond_model/error.h"
 #include "bond_model/paper_defaults.h"
@@ -46,6 +49,49 @@ TEST(CompressionRun, ReadsBackTheCurveAndSummaryItWrote) {
   EXPECT_EQ(b.steps, 1234);
   const CurveDifference same = CompareCurves(a, b);
   EXPECT_LT(same.rms_before_peak, 1e-12);
+}
+
+// A brittle curve: rises linearly (1 N per 0.01 mm) to a first fracture of 10 N at 0.1 mm, drops
+// to 5 N, then crushes up to 30 N. `other` is the same curve with the force x 1.1 everywhere.
+CompressionResult Brittle(double scale) {
+  CompressionResult r;
+  r.method = "explicit";
+  for (int k = 0; k <= 40; ++k) {
+    const double d = k * 1e-5;  // m
+    double f = k <= 10 ? k * 1.0 : k <= 15 ? 5.0 : 5.0 + (k - 15);
+    f *= scale;
+    r.displacement_m.push_back(d);
+    r.time_s.push_back(d / (5e-3 / 60.0));
+    r.force_N.push_back(f);
+    if (f > r.peak_force) {
+      r.peak_force = f;
+      r.displacement_at_peak = d;
+    }
+  }
+  return r;
+}
+
+TEST(CompressionRun, ReferenceComparisonReportsTheFirstFractureBesideTheFullCurvePeak) {
+  const std::string dir = std::string(BPMCAL_TEST_TMP) + "/compression_run_fracture";
+  std::filesystem::create_directories(dir);
+  const CompressionResult ref = Brittle(1.0), other = Brittle(1.1);
+  const std::string line = WriteReferenceComparison(dir, "ref", ref, other);
+  std::ifstream in(dir + "/comparison.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_NEAR(j["peak_ratio"].get<double>(), 1.1, 1e-12);  // the crushing peak, 30 N at 0.4 mm
+  const auto& ff = j["first_fracture"];
+  ASSERT_TRUE(ff["reference_found"].get<bool>());
+  ASSERT_TRUE(ff["found"].get<bool>());
+  // The centred 5-sample moving average peaks at sample 8 ((6+7+8+9+10)/5 = 8 N; sample 9:
+  // (7+8+9+10+5)/5 = 7.8 N) and falls to 5 N: the first fracture is 8 N at 0.08 mm, not the
+  // 30 N crushing peak at 0.4 mm.
+  EXPECT_NEAR(ff["reference_force_N"].get<double>(), 8.0, 1e-12);
+  EXPECT_NEAR(ff["reference_displacement_mm"].get<double>(), 0.08, 1e-12);
+  EXPECT_NEAR(ff["force_N"].get<double>(), 8.8, 1e-12);
+  EXPECT_NEAR(ff["force_ratio"].get<double>(), 1.1, 1e-12);
+  // RMS of 0.1 k N over samples 0..8, over 8 N: 0.1 sqrt(204 / 9) / 8.
+  EXPECT_NEAR(ff["rms_difference_before_of_fracture"].get<double>(), 0.1 * std::sqrt(204.0 / 9.0) / 8.0, 1e-12);
+  EXPECT_NE(line.find("first fracture"), std::string::npos) << line;
 }
 
 TEST(CompressionRun, DamagedCurveIsBadInputNamingLineAndField) {

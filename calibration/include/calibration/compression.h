@@ -86,4 +86,9 @@ struct CurveDifference {
 };
 CurveDifference CompareCurves(const CompressionResult& reference, const CompressionResult& other);
 
+// RMS difference (N) of `other` from `reference` on force vs displacement, over the reference's
+// samples up to `end_displacement_m` (other interpolated linearly); 0 when there are none.
+double RmsDifferenceUpTo(const CompressionResult& reference, const CompressionResult& other,
+                         double end_displacement_m);
+
 }  // namespace bpm
