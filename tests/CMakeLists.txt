@@ -1,5 +1,7 @@
 # One test executable per file: tests/<module>/test_<unit>.cc -> test_<module>_<unit>.
 include(GoogleTest)
+# Per-test time limit (s): the sanitizer build (scripts/test-sanitize) runs 5-20x slower and raises it.
+set(BPMCAL_TEST_TIMEOUT 600 CACHE STRING "ctest time limit of each test, seconds")
 foreach(module bond_model calibration discharge apps)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cc)
   foreach(src ${TEST_SOURCES})
@@ -16,6 +18,6 @@ foreach(module bond_model calibration discharge apps)
     add_dependencies(${target} bpmcal)
     bpmcal_target_defaults(${target})
     gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
-      WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT ${BPMCAL_TEST_TIMEOUT})
   endforeach()
 endforeach()
