@@ -58,6 +58,25 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT BPMCAL_GIT_HASH)
   set(BPMCAL_GIT_HASH "unknown")
 endif()
+# A commit or checkout re-runs this configure step, so the hash in manifests is never stale.
+foreach(what HEAD refs)
+  if(what STREQUAL "refs")
+    execute_process(COMMAND git symbolic-ref -q HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+      OUTPUT_VARIABLE _ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  else()
+    set(_ref HEAD)
+  endif()
+  if(_ref)
+    execute_process(COMMAND git rev-parse --git-path ${_ref} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+      OUTPUT_VARIABLE _path OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_path AND NOT IS_ABSOLUTE "${_path}")
+      set(_path "${CMAKE_SOURCE_DIR}/${_path}")
+    endif()
+    if(_path AND EXISTS "${_path}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_path}")
+    endif()
+  endif()
+endforeach()
 configure_file(bond_model/include/bond_model/version.h.in
   ${CMAKE_BINARY_DIR}/generated/bond_model/version.h @ONLY)
 

@@ -1,0 +1,59 @@
+// The fast compression paths against the shipped explicit reference
+// (experiments_data/reference/explicit_block_seed1: the explicit engine at the real 5 mm/min,
+// dt = 1 us, 2.4e7 steps; command in experiments_data/README.md) on the full shipped block, up
+// to just past its first fracture: the part of the test that is reproducible (docs/compression.md
+// shows that the crushing peak at 2 mm scatters by +-8 % between nearly identical runs).
+#include <gtest/gtest.h>
+
+#include "bond_model/paper_defaults.h"
+#include "calibration/block.h"
+#include "calibration/compression.h"
+#include "calibration/compression_report.h"
+#include "calibration/staged_fit.h"
+
+namespace bpm {
+namespace {
+
+const std::string kSource = BPMCAL_SOURCE_DIR;
+
+struct FractureAgreement {
+  double reference_force = 0, force = 0, rms_of_fracture = 0;
+};
+
+// Runs `method` to 0.8 mm and compares its first fracture (the staged calibration's feature and
+// comparison.json's "first_fracture": 5-sample moving average, 10 % drop) with the reference's.
+FractureAgreement CompareWithShippedReference(CompressionMethod method) {
+  const Block block = LoadBlock(kSource + "/experiments_data/block_seed1.h5");
+  const CompressionResult ref = ReadCompressionRun(kSource + "/experiments_data/reference/explicit_block_seed1");
+  CompressionOptions o;
+  o.method = method;
+  o.speed_factor = 1200;  // the CLI's and the calibration's default for the accelerated path
+  o.max_displacement = 0.8e-3;
+  o.threads = 1;
+  const CompressionResult r = RunCompression(block, paper::Table1Bonds(), o);
+  const StrengthFeature fa = FindStrengthFeature(ref.force_N, 5, 0.1);
+  const StrengthFeature fb = FindStrengthFeature(r.force_N, 5, 0.1);
+  EXPECT_TRUE(fa.fracture);
+  EXPECT_TRUE(fb.fracture);
+  FractureAgreement a;
+  a.reference_force = fa.force;
+  a.force = fb.force;
+  a.rms_of_fracture = RmsDifferenceUpTo(ref, r, ref.displacement_m[fa.index]) / fa.force;
+  return a;
+}
+
+TEST(ShippedReference, AcceleratedPathMeetsTheExplicitFirstFractureWithinFivePercent) {
+  const FractureAgreement a = CompareWithShippedReference(CompressionMethod::kAccelerated);
+  EXPECT_NEAR(a.reference_force, 7.76, 0.01);  // what the shipped file holds
+  EXPECT_LT(std::abs(a.force / a.reference_force - 1), 0.05) << a.force << " N";
+  EXPECT_LT(a.rms_of_fracture, 0.05);
+}
+
+TEST(QuasiStaticCompression, ReproducesTheShippedExplicitReferenceToTheFirstFracture) {
+  const FractureAgreement a = CompareWithShippedReference(CompressionMethod::kQuasiStatic);
+  EXPECT_LT(std::abs(a.force / a.reference_force - 1), 0.05) << a.force << " N";
+  EXPECT_LT(a.rms_of_fracture, 0.05);
+}
+
+}  // namespace
+}  // namespace bpm
