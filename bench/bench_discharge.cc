@@ -13,6 +13,7 @@
 // are stated beside the figure. Compare figures only within one invocation: the machines are
 // shared and noisy.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -37,11 +38,13 @@ DischargeOptions PaperCase(double duration, int threads) {
 
 struct Timed {
   DischargeSummary summary;
-  double wall = 0.0;
+  double wall = 0.0;  // s
+  double cpu = 0.0;   // s, process CPU time (all threads)
 };
 
 Timed Run(const DischargeOptions& o, bool progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   Timed t;
   t.summary = RunDischarge(o, [&](const DischargeProgress& p) {
     if (progress)
@@ -49,14 +52,15 @@ Timed Run(const DischargeOptions& o, bool progress) {
                    p.time, p.duration, p.steps_per_second, p.seconds_left, p.landed, p.broken_bonds);
   });
   t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   if (progress) std::fprintf(stderr, "\n");
   return t;
 }
 
 void Print(const char* label, const Timed& t) {
   const double sps = t.summary.steps / t.wall;
-  std::printf("%-10s %8lld steps  %8.1f s wall  %8.1f steps/s  %.3g sphere-steps/s  (%d spheres, %d bonds, %d broken, %d landed)\n",
-              label, t.summary.steps, t.wall, sps, sps * t.summary.spheres, t.summary.spheres,
+  std::printf("%-10s %8lld steps  %8.1f s wall  %8.1f s CPU  %8.1f steps/s  %.3g sphere-steps/s  (%d spheres, %d bonds, %d broken, %d landed)\n",
+              label, t.summary.steps, t.wall, t.cpu, sps, sps * t.summary.spheres, t.summary.spheres,
               t.summary.bonds_formed, t.summary.bonds_broken, t.summary.census.landed);
 }
 
@@ -73,7 +77,9 @@ int main(int argc, char** argv) {
     const double steps_10s = 10.0 / PaperCase(seconds, 1).dt;
     const double wall1 = one.wall / one.summary.steps * steps_10s;
     const double wall2 = two.wall / two.summary.steps * steps_10s;
-    std::printf("2-thread speed-up (same run): %.2fx\n", one.wall / two.wall);
+    std::printf("2-thread speed-up (same run): %.2fx in wall time; 2 x CPU(1) / CPU(2) = %.2fx, the speed-up\n"
+                "  a second core that nothing else uses would give (the wall figure is only meaningful on an idle machine)\n",
+                one.wall / two.wall, 2 * one.cpu / two.cpu);
     std::printf("paper case, 10 s at dt = 2 us (%.0f steps), extrapolated at this cost: %.0f s on 1 thread, "
                 "%.0f s on 2 threads = %.1fx the 1800 s target\n",
                 steps_10s, wall1, wall2, wall2 / 1800.0);
