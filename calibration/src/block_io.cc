@@ -44,7 +44,10 @@ void WriteMatrix(H5::H5File& f, const std::string& name, const T* data, hsize_t 
                  hsize_t cols, const H5::PredType& type) {
   hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
-  f.createDataSet(name, type, space).write(data, type);
+  // Without modification times: the same block saved at another moment gives the same bytes.
+  H5::DSetCreatPropList timeless;
+  H5Pset_obj_track_times(timeless.getId(), false);
+  f.createDataSet(name, type, space, timeless).write(data, type);
 }
 
 }  // namespace

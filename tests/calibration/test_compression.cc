@@ -3,6 +3,12 @@
 // back identical.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+
 #include "bond_model/paper_defaults.h"
 #include "calibration/block.h"
 #include "calibration/compression.h"
@@ -50,6 +56,22 @@ TEST(BlockFile, SaveAndLoadRoundTrip) {
   EXPECT_EQ(a.radii, b.radii);
   EXPECT_EQ(a.bonds, b.bonds);
   EXPECT_EQ(a.options.seed, b.options.seed);
+}
+
+TEST(BlockFile, SavingTheSameBlockTwiceGivesTheSameBytes) {
+  const Block a = LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
+  const std::string p1 = std::string(BPMCAL_TEST_TMP) + "/block_bytes_1.h5";
+  const std::string p2 = std::string(BPMCAL_TEST_TMP) + "/block_bytes_2.h5";
+  SaveBlock(a, p1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // HDF5 times have 1 s steps
+  SaveBlock(a, p2);
+  auto bytes = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string b1 = bytes(p1), b2 = bytes(p2);
+  ASSERT_GT(b1.size(), 1000u);
+  EXPECT_TRUE(b1 == b2) << "block files differ although the block is the same";
 }
 
 TEST(Compression, AcceleratedPathReproducesTheExplicitPathAtFiveMmPerMin) {
