@@ -123,7 +123,7 @@ void AddCompressCommand(CLI::App& app) {
     // manifest.json: enough to rerun (bpmcal rerun). --resume is left out: it does not change
     // the numbers, so a resumed run records the same manifest as an uninterrupted one.
     bpm::Manifest m;
-    m.command_line.push_back("bpmcal");
+    m.command_line.emplace_back("bpmcal");
     std::istringstream words(bpmcal::CommandLine());
     for (std::string w; words >> w;) {
       if (w == "--resume") {

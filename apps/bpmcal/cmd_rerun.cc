@@ -42,6 +42,7 @@ std::vector<std::string> RerunArguments(const std::string& manifest_path, const 
     const std::string now = bpm::Sha256File(path);
     if (now != sha)
       bpm::ThrowInputAt(manifest_path, 0, "inputs",
+                        // NOLINTNEXTLINE(performance-inefficient-string-concatenation): error path
                         path + " has changed since the run (SHA-256 " + now + ", recorded " + sha +
                             ")");
   }
@@ -89,6 +90,7 @@ void AddRerunCommand(CLI::App& app) {
     for (const auto& a : args) std::cerr << " " << a;
     std::cerr << "\n";
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     execv("/proc/self/exe", argv.data());

@@ -129,6 +129,7 @@ void SetAttribute(const H5::H5Object& obj, const std::string& name,
   const hsize_t n = values.size();
   H5::Attribute a = obj.createAttribute(name, type, H5::DataSpace(1, &n));
   std::vector<const char*> ptrs;
+  ptrs.reserve(values.size());
   for (const std::string& s : values) ptrs.push_back(s.c_str());
   if (!ptrs.empty()) a.write(type, ptrs.data());
 }

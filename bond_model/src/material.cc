@@ -1,6 +1,7 @@
 #include "bond_model/material.h"
 
 #include <cmath>
+#include <cstddef>
 
 #include "bond_model/contact_law.h"
 #include "bond_model/error.h"
@@ -31,8 +32,8 @@ void ValidateInteraction(const Interaction& in, const std::string& where) {
 
 void MaterialTable::Resize() {
   const int n = size();
-  std::vector<PairCoefficients> c(n * n);
-  std::vector<char> d(n * n, 0);
+  std::vector<PairCoefficients> c(static_cast<std::size_t>(n) * n);
+  std::vector<char> d(static_cast<std::size_t>(n) * n, 0);
   const int old = n - 1;
   for (int a = 0; a < old; ++a)
     for (int b = 0; b < old; ++b) {

@@ -89,7 +89,7 @@ Block BuildBlock(const BlockOptions& o, const ProgressFn& progress) {
     sim.AddParticle(s);
   }
   // The mould confines the centres: walls one radius outside the nominal faces.
-  auto plane = [&](const std::string& name, Vec3 point, Vec3 normal) {
+  auto plane = [&](const std::string& name, const Vec3& point, const Vec3& normal) {
     Wall w;
     w.name = name;
     w.material = wall_mat;
@@ -137,7 +137,7 @@ Block BuildBlock(const BlockOptions& o, const ProgressFn& progress) {
   const Vec3 shift(-0.5 * (lo.x() + hi.x()), -0.5 * (lo.y() + hi.y()), -lo.z());
   double solid = 0.0;
   for (int i = 0; i < p.size(); ++i) {
-    b.positions.push_back(p.x[i] + shift);
+    b.positions.emplace_back(p.x[i] + shift);
     b.radii.push_back(p.radius[i]);
     solid += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
   }

@@ -36,7 +36,9 @@ std::string ReadStringAttr(const H5::H5Object& o, const std::string& name) {
   H5::Attribute a = o.openAttribute(name);
   std::string s;
   a.read(a.getStrType(), s);
-  return s.c_str();
+  // WriteStringAttr stores the terminating NUL; cut the string there (what s.c_str() did).
+  if (const auto nul = s.find('\0'); nul != std::string::npos) s.resize(nul);
+  return s;
 }
 
 template <class T>

@@ -279,8 +279,8 @@ void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
     s->stages.push_back(e.str());
   }
   if ((best - staged_theta).norm() > 1e-12)
-    s->stages.push_back("whole-curve polish moved the point; the standard errors are the staged "
-                        "estimate's");
+    s->stages.emplace_back("whole-curve polish moved the point; the standard errors are the staged "
+                           "estimate's");
 }
 
 }  // namespace
@@ -334,7 +334,7 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   s.initial_cost = r0.size() ? Cost(r0) : 0.0;
   if (o.global_samples > 0) {
     auto pts = LatinHypercube(o.global_samples, lo, hi, o.seed);
-    pts.push_back(Eigen::VectorXd::Zero(n));
+    pts.emplace_back(Eigen::VectorXd::Zero(n));
     if (progress) progress("global stage: " + std::to_string(pts.size()) + " samples");
     std::vector<Eigen::VectorXd> rs;
     const auto ok = obj.Batch(pts, &rs);
@@ -445,10 +445,10 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
       // Ceres gives (J^T J)^-1; scale by the residual variance s^2 = 2 cost / (m - n).
       cov = c * (m > n ? 2.0 * best_cost / (m - n) : 1.0);
     } else {
-      s.notes.push_back("Ceres could not compute the covariance (singular Jacobian)");
+      s.notes.emplace_back("Ceres could not compute the covariance (singular Jacobian)");
     }
   } else {
-    s.notes.push_back("the Jacobian at the optimum could not be evaluated");
+    s.notes.emplace_back("the Jacobian at the optimum could not be evaluated");
   }
   s.correlation = Eigen::MatrixXd::Zero(n, n);
   for (int a = 0; a < n; ++a)

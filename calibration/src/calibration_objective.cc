@@ -53,7 +53,7 @@ bool CurveObjective::Simulate(const Eigen::VectorXd& theta, Eigen::VectorXd* r,
     res = RunCompression(block_, ToParameters(theta), co);
   } catch (const Error& e) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (failure_notes_.size() < 20) failure_notes_.push_back(e.what());
+    if (failure_notes_.size() < 20) failure_notes_.emplace_back(e.what());
     return false;
   }
   r->resize(num_residuals_);

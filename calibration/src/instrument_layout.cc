@@ -250,13 +250,13 @@ void ResolveFormat(Layout& l, const std::vector<std::string>& lines, const std::
                  "a Bluehill 2/3 units row; expected a TA.XT plus export (format taxt) whose "
                  "header carries the units, e.g. 'Force (g)'");
   if (wanted == InstrumentFormat::kTaxt && l.format != DetectedFormat::kTaxt) {
-    l.notes.push_back(
+    l.notes.emplace_back(
         "read as a TA.XT plus export as requested (it looks like Bluehill "
         "Universal)");
     l.format = DetectedFormat::kTaxt;
   }
   if (wanted == InstrumentFormat::kBluehill && l.format == DetectedFormat::kTaxt) {
-    l.notes.push_back("read as Bluehill Universal as requested (it looks like TA.XT plus)");
+    l.notes.emplace_back("read as Bluehill Universal as requested (it looks like TA.XT plus)");
     l.format = DetectedFormat::kBluehillUniversal;
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "bond_model/error.h"
 
@@ -34,8 +35,8 @@ QuasiStaticSystem::QuasiStaticSystem(QuasiStaticScene scene) : scene_(std::move(
   }
   bond_sigma_.assign(bonds_.size(), 0.0);
   bond_tau_.assign(bonds_.size(), 0.0);
-  wall_hist_.assign(2 * n, ContactHistory{});
-  wall_touch_.assign(2 * n, 0);
+  wall_hist_.assign(2 * static_cast<std::size_t>(n), ContactHistory{});
+  wall_touch_.assign(2 * static_cast<std::size_t>(n), 0);
   active_.assign(n, 1);
   f_.resize(n);
   t_.resize(n);
@@ -108,11 +109,13 @@ int QuasiStaticSystem::RemoveLooseSpheres() {
   }
   std::vector<std::uint8_t> held(n, 0);
   std::vector<int> queue;
-  for (int i = 0; i < n; ++i)
-    if (active_[i] && (wall_touch_[2 * i] || wall_touch_[2 * i + 1])) {
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = 2 * static_cast<std::size_t>(i);
+    if (active_[i] && (wall_touch_[k] || wall_touch_[k + 1])) {
       held[i] = 1;
       queue.push_back(i);
     }
+  }
   for (std::size_t q = 0; q < queue.size(); ++q)
     for (int j : link[queue[q]])
       if (!held[j]) {
@@ -148,8 +151,9 @@ double QuasiStaticSystem::Evaluate(const double* y, double* residual, bool commi
   std::vector<Vec3> dx(n), dth(n), xt(n);
   double max_move = 0.0;
   for (int i = 0; i < n; ++i) {
-    dx[i] = Vec3(y[6 * i], y[6 * i + 1], y[6 * i + 2]) * scales_.length;
-    dth[i] = Vec3(y[6 * i + 3], y[6 * i + 4], y[6 * i + 5]) * scales_.angle;
+    const std::size_t k = 6 * static_cast<std::size_t>(i);
+    dx[i] = Vec3(y[k], y[k + 1], y[k + 2]) * scales_.length;
+    dth[i] = Vec3(y[k + 3], y[k + 4], y[k + 5]) * scales_.angle;
     xt[i] = x_[i] + dx[i];
     max_move = std::max(max_move, dx[i].norm());
     f_[i] = active_[i] ? Vec3(scene_.mass[i] * scene_.gravity) : Vec3::Zero();

@@ -184,7 +184,7 @@ DoeData LoadDoeData(const std::string& path, const AnalyzeOptions& o) {
   d.response_names = o.responses;
   for (int c : rcols) {
     const std::vector<double> v = t.NumberColumn(c);
-    d.responses.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()));
+    d.responses.emplace_back(Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()));
   }
   const int p = FullQuadratic(names).Size();
   if (static_cast<int>(t.rows.size()) <= p) {

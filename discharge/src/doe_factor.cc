@@ -16,7 +16,7 @@ std::vector<std::string> Split(const std::string& s, char sep) {
   std::string part;
   std::istringstream in(s);
   while (std::getline(in, part, sep)) parts.push_back(part);
-  if (!s.empty() && s.back() == sep) parts.push_back("");
+  if (!s.empty() && s.back() == sep) parts.emplace_back();
   return parts;
 }
 
@@ -34,6 +34,7 @@ Factor ParseCategorical(const std::string& name, const std::string& rest, const 
   for (const auto& label : Split(rest, ',')) {
     if (label.empty()) ThrowInput("factor '" + spec + "': empty level name");
     if (std::find(f.labels.begin(), f.labels.end(), label) != f.labels.end()) {
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): error path, runs once
       ThrowInput("factor '" + spec + "': level '" + label + "' repeated");
     }
     f.labels.push_back(label);

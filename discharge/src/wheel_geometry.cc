@@ -69,6 +69,7 @@ std::vector<double> ProfileBreaks(const WheelOptions& o) {
     u.insert(u.begin() + 1, o.scoop_steep_run);
   }
   std::vector<double> s;
+  s.reserve(u.size());
   for (double ui : u) s.push_back(o.mirror_section ? hw - ui : ui - hw);
   std::sort(s.begin(), s.end());
   s.erase(std::unique(s.begin(), s.end()), s.end());

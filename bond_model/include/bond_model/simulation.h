@@ -112,14 +112,14 @@ class Simulation {
   // a simulation built from the same inputs, not yet stepped, and makes it continue bitwise
   // identically to the one that was saved.
   void SaveCheckpoint(CheckpointData* out);
-  void RestoreCheckpoint(const CheckpointData& in);
+  void RestoreCheckpoint(const CheckpointData& c);
 
  private:
   void Prepare();
   bool Parallel() const { return p_.size() > kParallelMin; }
   void BuildNeighbors();
   bool NeedRebuild() const;
-  bool NeedRebuild(double max_displacement2) const;  // from the largest squared displacement
+  bool NeedRebuild(double dmax2) const;  // from the largest squared displacement dmax2
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
   void ComputePairForces(double dt);
   void ComputeBondForces(double dt);

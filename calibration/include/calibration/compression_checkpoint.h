@@ -22,8 +22,8 @@ std::string CompressionRunKey(const Block& block, const BondParameters& bonds,
                               const CompressionOptions& options);
 
 void SaveCompressionState(const CompressionResult& r, const CompressionLoopState& loop,
-                          CheckpointData* out);
-void RestoreCompressionState(const CheckpointData& in, CompressionResult* r,
+                          CheckpointData* c);
+void RestoreCompressionState(const CheckpointData& c, CompressionResult* r,
                              CompressionLoopState* loop);
 
 }  // namespace bpm
