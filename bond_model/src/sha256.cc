@@ -1,6 +1,7 @@
 #include "bond_model/sha256.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -35,7 +36,7 @@ Sha256::Sha256() : state_(kInitial) {}
 
 void Sha256::Compress(const std::uint8_t* block) {
   std::uint32_t w[64];
-  for (int t = 0; t < 16; ++t)
+  for (std::size_t t = 0; t < 16; ++t)
     w[t] = (std::uint32_t{block[4 * t]} << 24) | (std::uint32_t{block[4 * t + 1]} << 16) |
            (std::uint32_t{block[4 * t + 2]} << 8) | std::uint32_t{block[4 * t + 3]};
   for (int t = 16; t < 64; ++t) {

@@ -312,6 +312,7 @@ void Simulation::ComputeWallForces(double dt) {
         for (int a = 0; a < nacc && !dup; ++a) {
           const MeshHit& o = hits[accepted[a]];
           if (o.wall != hit.wall || o.tri < 0) continue;
+          // NOLINTNEXTLINE(bugprone-branch-clone): two separate reasons for a duplicate hit
           if ((o.point_body - hit.point_body).squaredNorm() < 1e-24) dup = true;
           else if (hit.feature != TriangleFeature::kFace && o.feature == TriangleFeature::kFace &&
                    (SharesFeature(*walls_[hit.wall].mesh, hit, o.tri) ||

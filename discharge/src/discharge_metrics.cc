@@ -18,15 +18,15 @@ std::vector<double> ZoneMasses(const std::vector<GroundLanding>& landings,
   return m;
 }
 
-double UniformityCvPercent(const std::vector<double>& m) {
-  const std::size_t n = m.size();
+double UniformityCvPercent(const std::vector<double>& zone_masses) {
+  const std::size_t n = zone_masses.size();
   if (n < 2) return std::numeric_limits<double>::quiet_NaN();
   double mean = 0.0;
-  for (double v : m) mean += v;
+  for (double v : zone_masses) mean += v;
   mean /= static_cast<double>(n);
   if (mean == 0.0) return std::numeric_limits<double>::quiet_NaN();
   double ss = 0.0;
-  for (double v : m) ss += (v - mean) * (v - mean);
+  for (double v : zone_masses) ss += (v - mean) * (v - mean);
   const double s = std::sqrt(ss / static_cast<double>(n - 1));
   return s / mean * 100.0;
 }

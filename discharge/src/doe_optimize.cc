@@ -122,7 +122,7 @@ Simplex StartSimplex(const Fn& g, const Eigen::VectorXd& x0, const Eigen::Vector
   for (Eigen::Index i = 0; i < x0.size(); ++i) {
     Eigen::VectorXd v = x0;
     v(i) += (v(i) + step <= hi(i)) ? step : -step;  // step inwards at an upper bound
-    s.x.push_back(v.cwiseMax(lo).cwiseMin(hi));
+    s.x.emplace_back(v.cwiseMax(lo).cwiseMin(hi));
   }
   for (const auto& v : s.x) {
     s.f.push_back(g(v));
