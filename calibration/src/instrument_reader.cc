@@ -275,7 +275,7 @@ ImportResult Parser::Assemble() const {
 
 void AddSignNotes(ImportResult& r) {
   if (r.summary.sign_flipped)
-    r.summary.notes.push_back(
+    r.summary.notes.emplace_back(
         r.summary.format == "bluehill-2/3"
             ? "force and distance negated: Bluehill 2/3 reports tension positive; compression "
               "is positive here"

@@ -9,6 +9,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 
@@ -189,10 +190,9 @@ void EquilibriumSolver::Norms(const std::vector<double>& r, double* max_force,
   const QuasiStaticScales& sc = impl_->system->scales();
   double f = 0.0, m = 0.0;
   for (int i = 0; i < impl_->system->size(); ++i) {
-    f = std::max(f, std::sqrt(r[6 * i] * r[6 * i] + r[6 * i + 1] * r[6 * i + 1] +
-                              r[6 * i + 2] * r[6 * i + 2]));
-    m = std::max(m, std::sqrt(r[6 * i + 3] * r[6 * i + 3] + r[6 * i + 4] * r[6 * i + 4] +
-                              r[6 * i + 5] * r[6 * i + 5]));
+    const std::size_t k = 6 * static_cast<std::size_t>(i);
+    f = std::max(f, std::sqrt(r[k] * r[k] + r[k + 1] * r[k + 1] + r[k + 2] * r[k + 2]));
+    m = std::max(m, std::sqrt(r[k + 3] * r[k + 3] + r[k + 4] * r[k + 4] + r[k + 5] * r[k + 5]));
   }
   *max_force = f * sc.force;
   *max_moment = m * sc.force * sc.arm;
@@ -275,16 +275,18 @@ EquilibriumStats EquilibriumSolver::SolveWithContinuation(std::vector<double>* y
     int worst = 0;
     double fw = 0;
     for (int i = 0; i < s.system->size(); ++i) {
-      const double f = std::hypot(r[6 * i], r[6 * i + 1], r[6 * i + 2]);
+      const std::size_t k = 6 * static_cast<std::size_t>(i);
+      const double f = std::hypot(r[k], r[k + 1], r[k + 2]);
       if (f > fw) { fw = f; worst = i; }
     }
     int nb = 0;
     for (int b = 0; b < s.system->bond_count(); ++b)
       if (!s.system->bond_broken(b) && (s.system->bond_i(b) == worst || s.system->bond_j(b) == worst)) ++nb;
+    const std::size_t kw = 6 * static_cast<std::size_t>(worst);
     std::fprintf(stderr, "qs: continuation failed: worst sphere %d (|F| %.3g N), %d intact bonds, "
                  "%zu neighbours, moved %.3g um\n", worst, fw * s.system->scales().force, nb,
                  s.system->neighbours()[worst].size(),
-                 std::hypot((*y)[6 * worst], (*y)[6 * worst + 1], (*y)[6 * worst + 2]));
+                 std::hypot((*y)[kw], (*y)[kw + 1], (*y)[kw + 2]));
   }
   return total;
 }

@@ -27,12 +27,12 @@ std::string DischargeRunKey(const DischargeOptions& o) {
   return "discharge:" + Sha256Hex(j.dump());
 }
 
-void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& l,
+void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loop,
                         CheckpointData* c) {
-  c->PutInts("discharge.state", std::vector<long long>(l.state.begin(), l.state.end()));
-  c->PutDoubles("discharge.sums", {l.torque_sum, l.interval_torque, l.last_landed, l.last_t,
-                                   l.next_sample, s.landed_mass, s.removed_mass});
-  c->PutInt("discharge.interval_steps", l.interval_steps);
+  c->PutInts("discharge.state", std::vector<long long>(loop.state.begin(), loop.state.end()));
+  c->PutDoubles("discharge.sums", {loop.torque_sum, loop.interval_torque, loop.last_landed,
+                                   loop.last_t, loop.next_sample, s.landed_mass, s.removed_mass});
+  c->PutInt("discharge.interval_steps", loop.interval_steps);
   std::vector<double> lt, lc, lm;
   for (const GroundLanding& g : s.landings) {
     lt.push_back(g.time);
@@ -58,20 +58,21 @@ void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& l,
   c->PutInts("discharge.sample.broken_bonds", sb);
 }
 
-void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s, DischargeLoopState* l) {
+void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s, DischargeLoopState* loop) {
   const auto& state = c.Ints("discharge.state");
-  c.ExpectSize("discharge.state", state.size(), l->state.size());
-  for (std::size_t i = 0; i < state.size(); ++i) l->state[i] = static_cast<std::uint8_t>(state[i]);
+  c.ExpectSize("discharge.state", state.size(), loop->state.size());
+  for (std::size_t i = 0; i < state.size(); ++i)
+    loop->state[i] = static_cast<std::uint8_t>(state[i]);
   const auto& sums = c.Doubles("discharge.sums");
   c.ExpectSize("discharge.sums", sums.size(), 7);
-  l->torque_sum = sums[0];
-  l->interval_torque = sums[1];
-  l->last_landed = sums[2];
-  l->last_t = sums[3];
-  l->next_sample = sums[4];
+  loop->torque_sum = sums[0];
+  loop->interval_torque = sums[1];
+  loop->last_landed = sums[2];
+  loop->last_t = sums[3];
+  loop->next_sample = sums[4];
   s->landed_mass = sums[5];
   s->removed_mass = sums[6];
-  l->interval_steps = c.Int("discharge.interval_steps");
+  loop->interval_steps = c.Int("discharge.interval_steps");
   const auto& lt = c.Doubles("discharge.landing.time");
   const auto& lc = c.Doubles("discharge.landing.coordinate");
   const auto& lm = c.Doubles("discharge.landing.mass");

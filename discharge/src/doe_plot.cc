@@ -82,10 +82,13 @@ std::string Bands(const std::vector<double>& v, int nx, int ny, double dx, doubl
     if (paths[b].empty()) continue;
     const std::string color = HeatColor((b + 0.5) / nb);
     // A hairline stroke of the fill colour hides the anti-aliasing seams between polygons.
-    out += "<path fill=\"" + color + "\" stroke=\"" + color +
-           "\" stroke-width=\"0.6\" "
-           "stroke-linejoin=\"round\" d=\"" +
-           paths[b] + "\"/>\n";
+    out += "<path fill=\"";
+    out += color;
+    out += "\" stroke=\"";
+    out += color;
+    out += "\" stroke-width=\"0.6\" stroke-linejoin=\"round\" d=\"";
+    out += paths[b];
+    out += "\"/>\n";
   }
   return out;
 }

@@ -24,8 +24,8 @@ struct DischargeLoopState {
 std::string DischargeRunKey(const DischargeOptions& options);
 
 void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loop,
-                        CheckpointData* out);
-void RestoreDischargeState(const CheckpointData& in, DischargeSummary* s,
+                        CheckpointData* c);
+void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s,
                            DischargeLoopState* loop);
 
 }  // namespace bpm
