@@ -23,6 +23,7 @@ void WriteStrings(const H5::Group& g, const std::string& name, const std::vector
   H5::DataSet ds =
       g.createDataSet(name, type, H5::DataSpace(1, &n), h5::TimelessDatasetProperties());
   std::vector<const char*> ptrs;
+  ptrs.reserve(v.size());
   for (const std::string& s : v) ptrs.push_back(s.c_str());
   if (!ptrs.empty()) ds.write(ptrs.data(), type);
 }
@@ -232,7 +233,7 @@ std::filesystem::path CheckpointFolder::Latest() const {
   std::string name;
   if (!in || !(in >> name) || name.rfind("step_", 0) != 0)
     ThrowInput("--resume " + dir_.string() + ": no complete checkpoint there (no 'latest' file)");
-  const std::filesystem::path p = dir_ / name;
+  std::filesystem::path p = dir_ / name;
   if (!std::filesystem::is_directory(p))
     ThrowInput("--resume " + dir_.string() + ": 'latest' names " + name + ", which is missing");
   return p;

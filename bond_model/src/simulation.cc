@@ -52,8 +52,8 @@ int Simulation::AddParticle(const ParticleSpec& s) {
   p_.x.push_back(s.position);
   p_.v.push_back(s.fixed ? Vec3::Zero() : s.velocity);
   p_.w.push_back(s.fixed ? Vec3::Zero() : s.angular_velocity);
-  p_.f.push_back(Vec3::Zero());
-  p_.tq.push_back(Vec3::Zero());
+  p_.f.emplace_back(Vec3::Zero());
+  p_.tq.emplace_back(Vec3::Zero());
   p_.radius.push_back(s.radius);
   p_.mass.push_back(m);
   p_.inv_mass.push_back(s.fixed ? 0.0 : 1.0 / m);

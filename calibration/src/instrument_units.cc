@@ -63,7 +63,7 @@ std::string KnownUnits(Quantity quantity) {
   std::vector<std::string> symbols;
   for (const Spelling& s : Table(quantity))
     if (std::find(symbols.begin(), symbols.end(), s.symbol) == symbols.end())
-      symbols.push_back(s.symbol);
+      symbols.emplace_back(s.symbol);
   std::string out;
   for (const auto& s : symbols) out += (out.empty() ? "" : ", ") + s;
   return out;

@@ -144,6 +144,7 @@ Plan MakePlan(const std::vector<Factor>& factors, const DesignOptions& options) 
   if (options.randomize) {
     const auto order = Permutation(plan.rows.size(), options.seed);
     std::vector<PlanRow> shuffled;
+    shuffled.reserve(order.size());
     for (std::size_t i : order) shuffled.push_back(plan.rows[i]);
     plan.rows = std::move(shuffled);
   }
@@ -172,6 +173,7 @@ Plan PlanFromTable(const CsvTable& t, const std::vector<Factor>& factors) {
   plan.factors = factors;
   const int std_col = t.ColumnIndex("std_order"), type_col = t.ColumnIndex("point_type");
   std::vector<int> cols;
+  cols.reserve(factors.size());
   for (const auto& f : factors) cols.push_back(t.RequireColumn(f.name + "_coded"));
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     PlanRow row;

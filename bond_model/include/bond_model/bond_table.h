@@ -11,7 +11,7 @@
 
 namespace bpm {
 
-BondParameters ReadBondTable(const toml::table& bonds, const std::string& file);
+BondParameters ReadBondTable(const toml::table& t, const std::string& file);
 // A TOML file with a [bonds] table; other top-level tables (e.g. [calibration]) are ignored.
 BondParameters ReadBondFile(const std::string& path);
 

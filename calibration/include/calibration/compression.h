@@ -65,16 +65,16 @@ using CompressionProgress = std::function<void(double fraction, const Compressio
 
 // Runs one compression of `block` with bond law `bonds`. Throws kSimulation if it blows up.
 CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
-                                 const CompressionOptions& options,
+                                 const CompressionOptions& o,
                                  const CompressionProgress& progress = {});
-// The same, checkpointing every `checkpoint.every_steps` steps into `checkpoint.dir` and, when
-// `checkpoint.resume_dir` is set, carrying on from its latest checkpoint (which must come from
+// The same, checkpointing every `ckpt.every_steps` steps into `ckpt.dir` and, when
+// `ckpt.resume_dir` is set, carrying on from its latest checkpoint (which must come from
 // the same block, bond law and options): the result is bitwise identical to an uninterrupted
 // run's (docs/output.md, "Checkpoints").
 CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
-                                 const CompressionOptions& options,
+                                 const CompressionOptions& o,
                                  const CompressionProgress& progress,
-                                 const CheckpointOptions& checkpoint);
+                                 const CheckpointOptions& ckpt);
 
 // Least-squares slope of force on displacement from the trigger to 30 % of the peak (N/m).
 double CompressionInitialStiffness(const CompressionResult& r);
@@ -84,6 +84,6 @@ double CompressionInitialStiffness(const CompressionResult& r);
 struct CurveDifference {
   double rms_before_peak = 0, peak = 0;
 };
-CurveDifference CompareCurves(const CompressionResult& reference, const CompressionResult& other);
+CurveDifference CompareCurves(const CompressionResult& a, const CompressionResult& b);
 
 }  // namespace bpm
