@@ -41,10 +41,10 @@ std::vector<std::string> RerunArguments(const std::string& manifest_path, const 
                         path + " is missing (run rerun from the folder the run was started in)");
     const std::string now = bpm::Sha256File(path);
     if (now != sha)
-      bpm::ThrowInputAt(manifest_path, 0, "inputs",
-                        // NOLINTNEXTLINE(performance-inefficient-string-concatenation): error path
-                        path + " has changed since the run (SHA-256 " + now + ", recorded " + sha +
-                            ")");
+      bpm::ThrowInputAt(
+          manifest_path, 0, "inputs",
+          // NOLINTNEXTLINE(performance-inefficient-string-concatenation): error path
+          path + " has changed since the run (SHA-256 " + now + ", recorded " + sha + ")");
   }
   if (m.value("bpmcal_version", "") != bpm::kVersion || m.value("git_hash", "") != bpm::kGitHash)
     std::cerr << "rerun: warning: the run was made by bpmcal " << m.value("bpmcal_version", "?")

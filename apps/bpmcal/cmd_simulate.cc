@@ -53,7 +53,7 @@ void AddSimulateCommand(CLI::App& app) {
     bpm::RunWriter writer(wo);
     bpm::Manifest m;
     std::istringstream args(bpmcal::CommandLine());
-    m.command_line.push_back("bpmcal");
+    m.command_line.emplace_back("bpmcal");
     for (std::string a; args >> a;) m.command_line.push_back(a);
     for (const auto& f : scene.input_files) m.AddInput(f);
     m.seed = scene.seed;

@@ -40,8 +40,8 @@ class RunH5Writer {
   // bytes say, exactly as in a run resumed from a copy of those bytes.
   void Close();
   void Open(const std::filesystem::path& path);
-  void SaveState(CheckpointData* out) const;
-  void RestoreState(const CheckpointData& in);
+  void SaveState(CheckpointData* c) const;
+  void RestoreState(const CheckpointData& c);
 
  private:
   XdmfMesh WriteWallMesh(const H5::Group& frame, const std::string& frame_name, int k,

@@ -279,8 +279,9 @@ void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
     s->stages.push_back(e.str());
   }
   if ((best - staged_theta).norm() > 1e-12)
-    s->stages.emplace_back("whole-curve polish moved the point; the standard errors are the staged "
-                           "estimate's");
+    s->stages.emplace_back(
+        "whole-curve polish moved the point; the standard errors are the staged "
+        "estimate's");
 }
 
 }  // namespace

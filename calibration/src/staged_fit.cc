@@ -120,8 +120,9 @@ StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<Forc
   if (Has(o.fit, BondParam::kDiskRadius) && !Has(o.fit, BondParam::kNormalStiffness))
     r.stage1.push_back(BondParam::kDiskRadius);
   if (Has(o.fit, BondParam::kDiskRadius) && Has(o.fit, BondParam::kNormalStiffness))
-    r.notes.emplace_back("staged fit: disk_radius is kept at its start value: the elastic slope "
-                         "determines S_n R_B^2 only, and normal_stiffness_per_area is fitted");
+    r.notes.emplace_back(
+        "staged fit: disk_radius is kept at its start value: the elastic slope "
+        "determines S_n R_B^2 only, and normal_stiffness_per_area is fitted");
 
   // The measured strength features (they also set where the elastic part ends).
   const int window = std::max(1, o.peak_window);
@@ -287,9 +288,10 @@ StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<Forc
   r.strength_log_error = std::sqrt(var_g) / std::max(r.strength_slope, 1e-12);
   r.fitted = params_at(guess);
   if (r.stage2.size() > 1)
-    r.notes.emplace_back("staged fit: critical_normal_stress and critical_shear_stress were fitted "
-                         "as one factor (the peak force sets the strength level; their ratio is "
-                         "kept at the start's)");
+    r.notes.emplace_back(
+        "staged fit: critical_normal_stress and critical_shear_stress were fitted "
+        "as one factor (the peak force sets the strength level; their ratio is "
+        "kept at the start's)");
   return r;
 }
 

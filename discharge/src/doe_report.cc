@@ -150,8 +150,8 @@ fs::path WritePlot(const Analysis& a, const ResponseAnalysis& r, Eigen::Index i,
     c(j) = y;
     return fit.Predict(c);
   };
-  const fs::path path = dir / ("contour_" + FileSafe(r.name) + "_" + FileSafe(factors[i].name) +
-                               "_" + FileSafe(factors[j].name) + ".svg");
+  fs::path path = dir / ("contour_" + FileSafe(r.name) + "_" + FileSafe(factors[i].name) + "_" +
+                         FileSafe(factors[j].name) + ".svg");
   WriteTextAtomically(path,
                       ContourSvg(surface, AxisForFactor(factors[i]), AxisForFactor(factors[j]), o));
   return path;

@@ -61,8 +61,8 @@ class RunWriter {
   // writer's state under "writer.*" and a copy of run.h5.partial into `checkpoint_dir`. Resume
   // replaces Begin for a run carried on from such a checkpoint: it cuts the .partial files of the
   // out folder back to their size at the checkpoint and appends from there.
-  void SaveCheckpoint(CheckpointData* out, const std::filesystem::path& checkpoint_dir);
-  void Resume(const Simulation& sim, const CheckpointData& in,
+  void SaveCheckpoint(CheckpointData* c, const std::filesystem::path& checkpoint_dir);
+  void Resume(const Simulation& sim, const CheckpointData& c,
               const std::filesystem::path& checkpoint_dir);
 
   int frames_written() const { return static_cast<int>(frames_.size()); }

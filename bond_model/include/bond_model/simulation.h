@@ -119,7 +119,7 @@ class Simulation {
   bool Parallel() const { return p_.size() > kParallelMin; }
   void BuildNeighbors();
   bool NeedRebuild() const;
-  bool NeedRebuild(double dmax2) const;  // from the largest squared displacement dmax2
+  bool NeedRebuild(double dmax2) const;     // from the largest squared displacement dmax2
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
   void ComputePairForces(double dt);
   void ComputeBondForces(double dt);

@@ -72,8 +72,7 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
 // the same block, bond law and options): the result is bitwise identical to an uninterrupted
 // run's (docs/output.md, "Checkpoints").
 CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
-                                 const CompressionOptions& o,
-                                 const CompressionProgress& progress,
+                                 const CompressionOptions& o, const CompressionProgress& progress,
                                  const CheckpointOptions& ckpt);
 
 // Least-squares slope of force on displacement from the trigger to 30 % of the peak (N/m).

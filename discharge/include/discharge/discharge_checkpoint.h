@@ -25,7 +25,6 @@ std::string DischargeRunKey(const DischargeOptions& options);
 
 void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loop,
                         CheckpointData* c);
-void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s,
-                           DischargeLoopState* loop);
+void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s, DischargeLoopState* loop);
 
 }  // namespace bpm
