@@ -198,6 +198,7 @@ void RunRunCommand(const RunArgs& a) {
   const bpm::doe::CsvTable table = bpm::doe::ReadCsv(a.plan);
   const std::vector<bpm::doe::Factor> factors = FactorsFromPlanTable(table);
   std::vector<Target> targets;
+  targets.reserve(factors.size());
   for (const auto& f : factors) targets.push_back(TargetOf(f, a.plan));
   const bpm::doe::Plan plan = bpm::doe::PlanFromTable(table, factors);
   bpm::DischargeOptions base;
