@@ -154,7 +154,7 @@ TEST(MeshTools, WeldJoinsATriangleSoupIntoAClosedCube) {
     const int base = static_cast<int>(soup.vertices.size());
     for (int k = 0; k < 3; ++k) {
       // Jitter far below the tolerance; exact welding would miss these.
-      soup.vertices.push_back(cube.Vertex(t, k) + Vec3::Constant(1e-9 * ((t + k) % 3)));
+      soup.vertices.emplace_back(cube.Vertex(t, k) + Vec3::Constant(1e-9 * ((t + k) % 3)));
     }
     soup.triangles.push_back({base, base + 1, base + 2});
   }

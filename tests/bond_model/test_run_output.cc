@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -27,7 +28,7 @@ constexpr double kEnd = 0.05;  // s
 constexpr int kSpheres = 20;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("run_output_" + name);
+  fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("run_output_" + name);
   fs::remove_all(dir);
   return dir;
 }
@@ -78,6 +79,7 @@ Simulation FallingSpheres() {
   for (int k = 0; k < kSpheres; ++k) {
     ParticleSpec s;
     s.radius = 2e-3;
+    // NOLINTNEXTLINE(bugprone-integer-division): k / 5 is the row of a 5-wide grid
     s.position = Vec3(5e-3 * (k % 5), 5e-3 * (k / 5), 2.2e-3 + 5e-5 * k);
     s.velocity = Vec3(0.01 * (k % 3), 0.0, -0.1);
     sim.AddParticle(s);
@@ -294,12 +296,14 @@ TEST(RunWriter, RootAttributesAndMovedWallVertices) {
   double dt = 0.0;
   file.openAttribute("dt").read(H5::PredType::NATIVE_DOUBLE, &dt);
   EXPECT_EQ(dt, kDt);
-  std::vector<double> v(4 * 3);
+  // NOLINTNEXTLINE(bugprone-implicit-widening-of-multiplication-result): 4 * 3 is a constant
+  std::vector<double> v(4 * 3);  // 4 vertices, x y z
   file.openDataSet("/frames/000003/walls/lid/vertices").read(v.data(), H5::PredType::NATIVE_DOUBLE);
   const Wall& lid = sim.walls()[1];
   for (int k = 0; k < 4; ++k) {
     const Vec3 expected = lid.ToWorld(lid.mesh->vertices[k], frames[3].time);
-    EXPECT_EQ(Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]), expected) << "vertex " << k;
+    const std::size_t j = 3 * static_cast<std::size_t>(k);
+    EXPECT_EQ(Vec3(v[j], v[j + 1], v[j + 2]), expected) << "vertex " << k;
   }
   // The lid has turned by 10 rad/s x 0.03 s between frame 0 and frame 3.
   EXPECT_GT(std::abs(v[0] - lid.mesh->vertices[0].x()), 1e-4);

@@ -100,6 +100,7 @@ std::vector<double> ColumnHeights(double dt, double t_end, double e = 0.5) {
   sim.AddWall(w);
   sim.RunUntil(t_end);
   std::vector<double> z;
+  z.reserve(10);
   for (int k = 0; k < 10; ++k) z.push_back(sim.particles().x[k].z());
   return z;
 }

@@ -58,7 +58,7 @@ std::shared_ptr<TriMesh> Square(double a) {
 // A regular fan of n triangles around the vertex (0,0,0), radius a, at z = 0 (a meshed disk).
 std::shared_ptr<TriMesh> Fan(double a, int n) {
   auto m = std::make_shared<TriMesh>();
-  m->vertices.push_back(Vec3::Zero());
+  m->vertices.emplace_back(Vec3::Zero());
   for (int k = 0; k < n; ++k)
     m->vertices.emplace_back(a * std::cos(2 * M_PI * k / n), a * std::sin(2 * M_PI * k / n), 0);
   for (int k = 0; k < n; ++k) m->triangles.push_back({0, 1 + k, 1 + (k + 1) % n});

@@ -41,6 +41,7 @@ TEST(NoiseSd, EstimatesWhiteNoiseOnATrendedCurveWithJumps) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 0.1);
   std::vector<double> f;
+  f.reserve(4000);
   for (int k = 0; k < 4000; ++k) f.push_back(0.01 * k + 0.00001 * k * k + (k % 500 == 0 ? -3.0 : 0.0) + noise(rng));
   EXPECT_NEAR(NoiseSd(f), 0.1, 0.01);
 }

@@ -25,7 +25,7 @@ Plan PaperPlan() {
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("doe_runner_" + name);
+  fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("doe_runner_" + name);
   fs::remove_all(dir);
   return dir;
 }

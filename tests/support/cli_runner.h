@@ -13,7 +13,7 @@ namespace bpm::testing {
 
 // BPMCAL_TEST_TMP/<prefix><name>, emptied and created.
 inline std::filesystem::path FreshDir(const std::string& prefix, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(BPMCAL_TEST_TMP) / (prefix + name);
+  std::filesystem::path dir = std::filesystem::path(BPMCAL_TEST_TMP) / (prefix + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
