@@ -28,7 +28,7 @@ int RunBpmcal(const std::string& prefix, const std::string& args, const fs::path
 }
 
 fs::path WritePlan(const fs::path& dir, const std::string& text) {
-  const fs::path plan = dir / "plan.csv";
+  fs::path plan = dir / "plan.csv";
   std::ofstream(plan) << text;
   return plan;
 }

@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Tmp() {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / "cmd_import";
+  fs::path dir = fs::path(BPMCAL_TEST_TMP) / "cmd_import";
   fs::create_directories(dir);
   return dir;
 }

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("truncated_" + name);
+  fs::path dir = fs::path(BPMCAL_TEST_TMP) / ("truncated_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -151,6 +151,7 @@ std::unique_ptr<Simulation> SmallPile(int variant, int steps) {
   ParticleSpec p;
   p.radius = kR;
   for (int k = 0; k < 64; ++k) {
+    // NOLINTNEXTLINE(bugprone-integer-division): k / 4, k / 16 are grid indices
     p.position = 2.05 * kR * Vec3(k % 4, (k / 4) % 4, k / 16) + Vec3(0, 0, 1.05 * kR);
     p.velocity = Vec3(0.3 * rng.Next(), 0.3 * rng.Next(), -0.5 + 0.3 * rng.Next());
     sim->AddParticle(p);
@@ -204,6 +205,7 @@ std::string OverlapBlowUpMessage(int threads, long long* steps) {
   ParticleSpec p;
   p.radius = kR;
   for (int k = 0; k < 600; ++k) {  // a 10 x 10 x 6 grid, spacing 4 R
+    // NOLINTNEXTLINE(bugprone-integer-division): k / 10, k / 100 are grid indices
     p.position = 4 * kR * Vec3(k % 10, (k / 10) % 10, k / 100);
     p.velocity = Vec3::Zero();
     // Spheres 440 and 441, then 150 and 151, close in on each other along x.

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TmpDir() {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / "stl_test";
+  fs::path dir = fs::path(BPMCAL_TEST_TMP) / "stl_test";
   fs::create_directories(dir);
   return dir;
 }
@@ -70,7 +71,7 @@ std::string BinaryCubeBytes(const std::string& header = "test") {
 
 // Overwrites float `index` (0 = first normal component) of facet `t` in binary STL bytes.
 void PutFloat(std::string* bytes, int t, int index, float value) {
-  std::memcpy(bytes->data() + 84 + 50 * t + 4 * index, &value, 4);
+  std::memcpy(bytes->data() + 84 + std::ptrdiff_t{50} * t + std::ptrdiff_t{4} * index, &value, 4);
 }
 
 const char* kAsciiTriangle =
@@ -249,7 +250,7 @@ TEST(Stl, ErrorDegenerateTriangleBinaryGivesTheTriangle) {
   // Triangle 5, corner 3 := corner 2: two corners weld together.
   for (int k = 0; k < 3; ++k) {
     float v;
-    std::memcpy(&v, bytes.data() + 84 + 50 * 5 + 4 * (6 + k), 4);
+    std::memcpy(&v, bytes.data() + 84 + 50 * 5 + std::ptrdiff_t{4} * (6 + k), 4);
     PutFloat(&bytes, 5, 9 + k, v);
   }
   const std::string msg = InputError(bytes);

@@ -50,6 +50,7 @@ TEST(SafeFileStem, KeepsSafeCharactersAndAvoidsReservedNames) {
 TEST(BuildImportFolder, FilesCsvQuotingAndPeaks) {
   const auto files = BuildImportFolder(TwoCurves(30), nlohmann::json::object());
   std::vector<std::string> names;
+  names.reserve(files.size());
   for (const auto& f : files) names.push_back(f.name);
   EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "Block_one.csv", "curves_test.csv",
                                              "import.json", "curves.svg"}));

@@ -17,13 +17,13 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TmpDir() {
-  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / "instrument_reader";
+  fs::path dir = fs::path(BPMCAL_TEST_TMP) / "instrument_reader";
   fs::create_directories(dir);
   return dir;
 }
 
 fs::path WriteFile(const std::string& name, const std::string& bytes) {
-  const fs::path path = TmpDir() / name;
+  fs::path path = TmpDir() / name;
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }

@@ -172,6 +172,7 @@ TEST(DoeReduction, BackwardEliminationRemovesTheZeroTermsAndKeepsHierarchy) {
   std::vector<std::string> steps;
   const Model m = BackwardEliminate(FullQuadratic(kNames), X, y, 0.05, "", &steps);
   std::vector<std::string> kept;
+  kept.reserve(m.Size());
   for (int j = 0; j < m.Size(); ++j) kept.push_back(m.TermName(j));
   // Truth: B, A*B, B*C, B^2 are zero; A*C needs A and C, so all of those stay.
   EXPECT_EQ(kept, (std::vector<std::string>{"Intercept", "A", "C", "A*C", "A^2", "C^2"}));
@@ -198,7 +199,7 @@ TEST(DoeReduction, DroppingByNameWarnsWhenHierarchyBreaks) {
   std::string warning;
   const Model m = DropTerms(FullQuadratic(kNames), {"A", "B*C"}, &warning);
   EXPECT_EQ(m.Size(), 8);
-  EXPECT_NE(warning.find("A"), std::string::npos);
+  EXPECT_NE(warning.find('A'), std::string::npos);
   EXPECT_EQ(m.Find("BC"), -1);
   DropTerms(FullQuadratic(kNames), {"A*B", "C^2"}, &warning);
   EXPECT_TRUE(warning.empty()) << warning;

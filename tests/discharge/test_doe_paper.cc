@@ -82,6 +82,7 @@ TEST(DoePaperTable5, AgreesWhereverTheTableIsConsistentWithTable4) {
     const std::string what = row.response + " " + row.source;
     auto check = [&](double value, const std::string& printed, const std::string& quantity) {
       if (printed.empty() || known.count(key + quantity)) return;
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): a test's message
       ExpectPrinted(value, printed, what + " " + quantity);
       ++checked;
     };
