@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path SceneFolder(const std::string& name) {
-  const fs::path dir = bpm::testing::FreshDir("cmd_rerun_", name);
+  fs::path dir = bpm::testing::FreshDir("cmd_rerun_", name);
   fs::copy_file(fs::path(BPMCAL_SOURCE_DIR) / "examples/02_bonded_pair/scene.toml",
                 dir / "scene.toml");
   return dir;
