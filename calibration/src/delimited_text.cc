@@ -36,13 +36,12 @@ std::size_t Utf8SequenceLength(const std::string& s, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n = 0;
   unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  // NOLINTNEXTLINE(bugprone-branch-clone): one branch per row of the RFC 3629 table
   if (c >= 0xC2 && c <= 0xDF)
     n = 2;
   else if (c == 0xE0)
     n = 3, lo = 0xA0;
   else if (c >= 0xE1 && c <= 0xEC)
-    n = 3;
+    n = 3;  // NOLINT(bugprone-branch-clone): one branch per row of the RFC 3629 table
   else if (c == 0xED)
     n = 3, hi = 0x9F;
   else if (c >= 0xEE && c <= 0xEF)
