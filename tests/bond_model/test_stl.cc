@@ -250,7 +250,7 @@ TEST(Stl, ErrorDegenerateTriangleBinaryGivesTheTriangle) {
   // Triangle 5, corner 3 := corner 2: two corners weld together.
   for (int k = 0; k < 3; ++k) {
     float v;
-    std::memcpy(&v, bytes.data() + 84 + 50 * 5 + std::ptrdiff_t{4} * (6 + k), 4);
+    std::memcpy(&v, bytes.data() + 84 + std::ptrdiff_t{50} * 5 + std::ptrdiff_t{4} * (6 + k), 4);
     PutFloat(&bytes, 5, 9 + k, v);
   }
   const std::string msg = InputError(bytes);
