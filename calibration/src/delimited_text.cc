@@ -41,7 +41,7 @@ std::size_t Utf8SequenceLength(const std::string& s, std::size_t i) {
   else if (c == 0xE0)
     n = 3, lo = 0xA0;
   else if (c >= 0xE1 && c <= 0xEC)
-    n = 3;
+    n = 3;  // NOLINT(bugprone-branch-clone): one branch per row of the RFC 3629 table
   else if (c == 0xED)
     n = 3, hi = 0x9F;
   else if (c >= 0xEE && c <= 0xEF)
