@@ -43,7 +43,13 @@ RunResult Import(const std::string& args, const std::string& tag) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(log)};
 }
 
-std::string Q(const fs::path& p) { return "\"" + p.string() + "\""; }
+// Quoted for the shell (built with += : GCC 12 warns a false -Wrestrict on "\"" + string).
+std::string Q(const fs::path& p) {
+  std::string q = "\"";
+  q += p.string();
+  q += '"';
+  return q;
+}
 
 // No folder and no temporary sibling of it.
 void ExpectNothingWritten(const fs::path& out) {

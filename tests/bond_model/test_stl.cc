@@ -46,11 +46,6 @@ std::string Slurp(const fs::path& p) {
   return s.str();
 }
 
-void Spit(const fs::path& p, const std::string& bytes) {
-  std::ofstream out(p, std::ios::binary);
-  out << bytes;
-}
-
 // The message of the bpm::Error kInput that parsing `bytes` throws ("" if none is thrown).
 std::string InputError(const std::string& bytes, StlReadOptions options = {}) {
   try {
