@@ -193,7 +193,8 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   return r;
 }
 
-double RmsDifferenceUpTo(const CompressionResult& a, const CompressionResult& b, double end_m) {
+double RmsDifferenceUpTo(const CompressionResult& reference, const CompressionResult& other, double end_m) {
+  const CompressionResult &a = reference, &b = other;
   double sum = 0.0;
   int n = 0;
   for (std::size_t k = 0; k < a.displacement_m.size(); ++k) {

@@ -86,8 +86,8 @@ struct CurveDifference {
 CurveDifference CompareCurves(const CompressionResult& a, const CompressionResult& b);
 
 // RMS difference (N) of `other` from `reference` on force vs displacement, over the reference's
-// samples up to `end_displacement_m` (other interpolated linearly); 0 when there are none.
+// samples up to `end_m` of displacement (other interpolated linearly); 0 when there are none.
 double RmsDifferenceUpTo(const CompressionResult& reference, const CompressionResult& other,
-                         double end_displacement_m);
+                         double end_m);
 
 }  // namespace bpm
