@@ -2,7 +2,10 @@
 // (experiments_data/reference/explicit_block_seed1: the explicit engine at the real 5 mm/min,
 // dt = 1 us, 2.4e7 steps; command in experiments_data/README.md) on the full shipped block, up
 // to just past its first fracture: the part of the test that is reproducible (docs/compression.md
-// shows that the crushing peak at 2 mm scatters by +-8 % between nearly identical runs).
+// shows that the crushing peak at 2 mm scatters by +-8 % between nearly identical runs). Also
+// against the 0.5 us run to 0.65 mm (explicit_block_seed1_dt05us), 4.8 % above the 1 us one at
+// the first fracture: the accelerated path meets that too; the quasi-static path does not
+// (7.2 % low, docs/compression.md), so it is checked against the 1 us reference only.
 #include <gtest/gtest.h>
 
 #include "bond_model/paper_defaults.h"
@@ -22,9 +25,10 @@ struct FractureAgreement {
 
 // Runs `method` to 0.8 mm and compares its first fracture (the staged calibration's feature and
 // comparison.json's "first_fracture": 5-sample moving average, 10 % drop) with the reference's.
-FractureAgreement CompareWithShippedReference(CompressionMethod method) {
+FractureAgreement CompareWithShippedReference(CompressionMethod method,
+                                              const std::string& reference = "explicit_block_seed1") {
   const Block block = LoadBlock(kSource + "/experiments_data/block_seed1.h5");
-  const CompressionResult ref = ReadCompressionRun(kSource + "/experiments_data/reference/explicit_block_seed1");
+  const CompressionResult ref = ReadCompressionRun(kSource + "/experiments_data/reference/" + reference);
   CompressionOptions o;
   o.method = method;
   o.speed_factor = 1200;  // the CLI's and the calibration's default for the accelerated path
@@ -45,6 +49,14 @@ FractureAgreement CompareWithShippedReference(CompressionMethod method) {
 TEST(ShippedReference, AcceleratedPathMeetsTheExplicitFirstFractureWithinFivePercent) {
   const FractureAgreement a = CompareWithShippedReference(CompressionMethod::kAccelerated);
   EXPECT_NEAR(a.reference_force, 7.76, 0.01);  // what the shipped file holds
+  EXPECT_LT(std::abs(a.force / a.reference_force - 1), 0.05) << a.force << " N";
+  EXPECT_LT(a.rms_of_fracture, 0.05);
+}
+
+TEST(ShippedReference, AcceleratedPathMeetsTheHalfMicrosecondExplicitFirstFractureWithinFivePercent) {
+  const FractureAgreement a =
+      CompareWithShippedReference(CompressionMethod::kAccelerated, "explicit_block_seed1_dt05us");
+  EXPECT_NEAR(a.reference_force, 8.14, 0.01);  // what the shipped file holds
   EXPECT_LT(std::abs(a.force / a.reference_force - 1), 0.05) << a.force << " N";
   EXPECT_LT(a.rms_of_fracture, 0.05);
 }
