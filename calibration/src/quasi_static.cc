@@ -24,9 +24,10 @@ QuasiStaticScene SceneOf(const Block& block, const BondParameters& bonds,
   s.materials.AddMaterial(paper::Urea());
   s.materials.AddMaterial(paper::Steel());
   s.materials.AddMaterial(paper::Pla());
-  s.materials.SetInteraction(paper::UreaUrea());
-  s.materials.SetInteraction(paper::UreaSteel());
-  s.materials.SetInteraction(paper::UreaPla());
+  for (Interaction in : {paper::UreaUrea(), paper::UreaSteel(), paper::UreaPla()}) {
+    in.rolling_model = o.rolling_model;  // [compression] rolling_model, as the explicit path
+    s.materials.SetInteraction(in);
+  }
   s.particle_material = s.materials.Index("urea");
   s.plate_material = s.materials.Index(o.platen_material);
   const double rho = s.materials.material(s.particle_material).density;

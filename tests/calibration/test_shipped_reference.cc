@@ -67,5 +67,28 @@ TEST(QuasiStaticCompression, ReproducesTheShippedExplicitReferenceToTheFirstFrac
   EXPECT_LT(a.rms_of_fracture, 0.05);
 }
 
+// With EPSD rolling friction, which both paths treat alike (an elastic spring, no set-valued
+// torque), the quasi-static first fracture is that of the explicit engine (here its accelerated
+// path, within 1 % of the 0.5 us explicit run with type A); it also pins that the quasi-static
+// path applies the configured rolling model (with type A it breaks 7 % lower, docs/compression.md).
+TEST(QuasiStaticCompression, ReproducesTheExplicitFirstFractureWithEpsdRollingFriction) {
+  const Block block = LoadBlock(kSource + "/experiments_data/block_seed1.h5");
+  CompressionOptions o;
+  o.rolling_model = RollingModel::kEpsd;
+  o.max_displacement = 0.7e-3;
+  o.threads = 1;
+  o.method = CompressionMethod::kAccelerated;
+  o.speed_factor = 1200;
+  const CompressionResult acc = RunCompression(block, paper::Table1Bonds(), o);
+  o.method = CompressionMethod::kQuasiStatic;
+  const CompressionResult qs = RunCompression(block, paper::Table1Bonds(), o);
+  const StrengthFeature fa = FindStrengthFeature(acc.force_N, 5, 0.1);
+  const StrengthFeature fq = FindStrengthFeature(qs.force_N, 5, 0.1);
+  ASSERT_TRUE(fa.fracture);
+  ASSERT_TRUE(fq.fracture);
+  EXPECT_LT(std::abs(fq.force / fa.force - 1), 0.02) << fq.force << " vs " << fa.force << " N";
+  EXPECT_LT(RmsDifferenceUpTo(acc, qs, acc.displacement_m[fa.index]) / fa.force, 0.02);
+}
+
 }  // namespace
 }  // namespace bpm
