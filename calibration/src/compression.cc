@@ -38,6 +38,14 @@ double Interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 }  // namespace
 
 // Least-squares slope through the points up to 30 % of the peak force.
+double CompressionInertialNumberAtPeak(const Block& block, double peak_force_N,
+                                       double platen_speed, double density) {
+  const double h = block.height();
+  const double footprint = block.stats.envelope.x() * block.stats.envelope.y();
+  const double p_peak = std::max(peak_force_N, 1e-12) / std::max(footprint, 1e-12);
+  return (platen_speed / h) * block.options.diameter * std::sqrt(density / p_peak);
+}
+
 double CompressionInitialStiffness(const CompressionResult& r) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
@@ -181,11 +189,7 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   r.initial_stiffness = CompressionInitialStiffness(r);
   r.bonds_broken = sim.broken_bond_count();
   r.steps = sim.step_count();
-  // Inertial number at the peak: I = gamma_dot d sqrt(rho / P), P = F / footprint.
-  const double h = block.height();
-  const double footprint = block.stats.envelope.x() * block.stats.envelope.y();
-  const double p_peak = std::max(r.peak_force, 1e-12) / std::max(footprint, 1e-12);
-  r.max_inertial_number = (v / h) * block.options.diameter * std::sqrt(urea.density / p_peak);
+  r.max_inertial_number = CompressionInertialNumberAtPeak(block, r.peak_force, v, urea.density);
   if (accel && r.max_inertial_number > 1e-3)
     r.warnings.push_back("inertial number " + std::to_string(r.max_inertial_number) +
                          " > 1e-3: the test may not be quasi-static at this speed");

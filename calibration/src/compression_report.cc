@@ -13,6 +13,7 @@
 #include "bond_model/version.h"
 #include "calibration/bond_file.h"
 #include "calibration/delimited_text.h"
+#include "calibration/calibrate.h"
 #include "calibration/staged_fit.h"
 
 namespace bpm {
@@ -180,8 +181,9 @@ std::string WriteReferenceComparison(const std::string& dir, const std::string& 
   // The first fracture (the staged calibration's strength feature, staged_fit.h: 5-sample moving
   // average, 10 % drop): the peak of a test that ends at the break, as a texture analyser's
   // break detection does; the full-curve peak above comes from the crushing after it.
-  constexpr int kWindow = 5;
-  constexpr double kDrop = 0.1;
+  const CalibrationOptions staged;  // its defaults: one definition of the feature
+  const int kWindow = staged.peak_window;
+  const double kDrop = staged.fracture_drop;
   const StrengthFeature fa = FindStrengthFeature(ref.force_N, kWindow, kDrop);
   const StrengthFeature fb = FindStrengthFeature(r.force_N, kWindow, kDrop);
   const bool both = fa.fracture && fb.fracture && fa.force > 0;

@@ -238,11 +238,8 @@ CompressionResult RunQuasiStaticCompression(const Block& block, const BondParame
   r.initial_stiffness = CompressionInitialStiffness(r);
   r.bonds_broken = system.broken_bond_count();
   r.steps = system.evaluations();
-  const double h = block.height();
-  const double footprint = block.stats.envelope.x() * block.stats.envelope.y();
-  const double p_peak = std::max(r.peak_force, 1e-12) / std::max(footprint, 1e-12);
-  r.max_inertial_number = (o.platen_speed / h) * block.options.diameter *
-                          std::sqrt(paper::Urea().density / p_peak);
+  r.max_inertial_number =
+      CompressionInertialNumberAtPeak(block, r.peak_force, o.platen_speed, paper::Urea().density);
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }

@@ -78,6 +78,11 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
 // Least-squares slope of force on displacement from the trigger to 30 % of the peak (N/m).
 double CompressionInitialStiffness(const CompressionResult& r);
 
+// Inertial number at the peak (GDR MiDi 2004): I = (v / h) d sqrt(rho / P), P = F_peak over the
+// block's footprint; v the simulated platen speed (m/s), rho the granule density (kg/m^3).
+double CompressionInertialNumberAtPeak(const Block& block, double peak_force_N,
+                                       double platen_speed, double density);
+
 // RMS difference of two curves on force vs displacement, before the first curve's peak,
 // relative to its peak force; and the relative difference of the peaks.
 struct CurveDifference {
