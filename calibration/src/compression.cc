@@ -74,19 +74,8 @@ double Interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 }  // namespace
 
-CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
-                                 const CompressionOptions& o, const CompressionProgress& progress) {
-  return RunCompression(block, bonds, o, progress, CheckpointOptions{});
-}
-
-CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
-                                 const CompressionOptions& o, const CompressionProgress& progress,
-                                 const CheckpointOptions& ckpt) {
-  std::string error;
-  if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
-  if (o.method == CompressionMethod::kQuasiStatic)
-    return RunQuasiStaticCompression(block, bonds, o, QuasiStaticOptions{}, nullptr, progress);
-  const auto wall_start = std::chrono::steady_clock::now();
+CompressionScene MakeCompressionScene(const Block& block, const BondParameters& bonds,
+                                      const CompressionOptions& o) {
   const bool accel = o.method == CompressionMethod::kAccelerated;
   const double density_scale = accel ? o.density_scale : 1.0;
 
@@ -106,7 +95,9 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   so.threads = o.threads;
   so.bonds = bonds;
   so.gravity = o.gravity ? Vec3(0, 0, -9.81) : Vec3::Zero();
-  Simulation sim(mats, so);
+  CompressionScene scene;
+  scene.sim = std::make_unique<Simulation>(mats, so);
+  Simulation& sim = *scene.sim;
   for (int i = 0; i < block.size(); ++i) {
     ParticleSpec s;
     s.radius = block.radii[i];
@@ -130,7 +121,31 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   platen.point = Vec3(0, 0, block.height());
   platen.normal = -Vec3::UnitZ();
   platen.motion.velocity = Vec3(0, 0, -v);
-  const int platen_id = sim.AddWall(platen);
+  scene.platen = sim.AddWall(platen);
+  scene.speed = v;
+  scene.granule_density = urea.density;
+  return scene;
+}
+
+CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
+                                 const CompressionOptions& o, const CompressionProgress& progress) {
+  return RunCompression(block, bonds, o, progress, CheckpointOptions{});
+}
+
+CompressionResult RunCompression(const Block& block, const BondParameters& bonds,
+                                 const CompressionOptions& o, const CompressionProgress& progress,
+                                 const CheckpointOptions& ckpt) {
+  std::string error;
+  if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
+  if (o.method == CompressionMethod::kQuasiStatic)
+    return RunQuasiStaticCompression(block, bonds, o, QuasiStaticOptions{}, nullptr, progress);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const bool accel = o.method == CompressionMethod::kAccelerated;
+  CompressionScene scene = MakeCompressionScene(block, bonds, o);
+  Simulation& sim = *scene.sim;
+  const int platen_id = scene.platen;
+  const double v = scene.speed;
+  const SimulationOptions& so = sim.options();
 
   CompressionResult r;
   r.method = accel ? "accelerated" : "explicit";
@@ -189,7 +204,7 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   r.initial_stiffness = CompressionInitialStiffness(r);
   r.bonds_broken = sim.broken_bond_count();
   r.steps = sim.step_count();
-  r.max_inertial_number = CompressionInertialNumberAtPeak(block, r.peak_force, v, urea.density);
+  r.max_inertial_number = CompressionInertialNumberAtPeak(block, r.peak_force, v, scene.granule_density);
   if (accel && r.max_inertial_number > 1e-3)
     r.warnings.push_back("inertial number " + std::to_string(r.max_inertial_number) +
                          " > 1e-3: the test may not be quasi-static at this speed");

@@ -11,12 +11,14 @@
 //    (quasi_static.h). Same outputs; `steps` counts force evaluations.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bond_model/bond_law.h"
 #include "bond_model/checkpoint.h"
 #include "bond_model/material.h"
+#include "bond_model/simulation.h"
 #include "calibration/block.h"
 
 namespace bpm {
@@ -60,6 +62,18 @@ struct CompressionResult {
   std::string method;
   std::vector<std::string> warnings;
 };
+
+// The explicit/accelerated test as an engine scene: the block's spheres and bonds, the fixed
+// bottom plate and the platen starting at the block's top, descending at o.SimulatedSpeed().
+// RunCompression steps it; diagnostics (bench/bench_rolling_chatter) step the very same scene.
+struct CompressionScene {
+  std::unique_ptr<Simulation> sim;
+  int platen = -1;              // wall index of the platen
+  double speed = 0;             // m/s, simulated platen speed
+  double granule_density = 0;   // kg/m^3, after density scaling
+};
+CompressionScene MakeCompressionScene(const Block& block, const BondParameters& bonds,
+                                      const CompressionOptions& o);
 
 using CompressionProgress = std::function<void(double fraction, const CompressionResult& so_far)>;
 
