@@ -17,7 +17,8 @@
 // beside the Gaussian-noise estimate eps ~ sigma / ((2/3) sqrt(2/pi)) = 1.88 sigma. Asserts
 // nothing.
 //
-//   bench_rolling_chatter [DT_US] [START_MM] [WINDOW_MM]     default 1 us, 0.2 mm, 0.1 mm
+//   bench_rolling_chatter [DT_US] [START_MM] [WINDOW_MM] [SPHERES.csv]
+//     default 1 us, 0.2 mm, 0.1 mm; SPHERES.csv: one row per sphere (id, drift, sigma, H, eps_i)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   const double dt = (argc > 1 ? std::atof(argv[1]) : 1.0) * 1e-6;
   const double start = (argc > 2 ? std::atof(argv[2]) : 0.2) * 1e-3;
   const double window = (argc > 3 ? std::atof(argv[3]) : 0.1) * 1e-3;
+  const char* sphere_csv = argc > 4 ? argv[4] : nullptr;
   const Block block = LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
   CompressionOptions o;
   o.method = CompressionMethod::kExplicit;
@@ -102,6 +104,8 @@ int main(int argc, char** argv) {
   std::vector<double> drift, sigma, hold, eps, eps_gauss, hold_qs;
   const double s = static_cast<double>(samples);
   const double qs_eps = 1.7e-3;  // rad/s, QuasiStaticOptions::rolling_eps_rate (the default)
+  std::FILE* csv = sphere_csv ? std::fopen(sphere_csv, "w") : nullptr;
+  if (csv) std::fprintf(csv, "id,z_m,drift_rad_s,sigma_rad_s,hold,eps_rad_s\n");
   for (int i = 0; i < n; ++i) {
     const Vec3 mean = sum_w[i] / s;
     const double d = mean.norm();
@@ -113,8 +117,13 @@ int main(int argc, char** argv) {
     const double h = (sum_unit[i] / s).dot(mean / d);
     hold.push_back(h);
     hold_qs.push_back(d / std::sqrt(d * d + qs_eps * qs_eps));
-    if (h > 0.0 && h < 1.0) eps.push_back(d * std::sqrt(1.0 / (h * h) - 1.0));
+    const double e = h > 0.0 && h < 1.0 ? d * std::sqrt(1.0 / (h * h) - 1.0) : NAN;
+    if (h > 0.0 && h < 1.0) eps.push_back(e);
+    if (csv)
+      std::fprintf(csv, "%d,%.6e,%.6e,%.6e,%.6e,%.6e\n", i, sim.particles().x[i].z(), d,
+                   std::sqrt(var), h, e);
   }
+  if (csv) std::fclose(csv);
   std::printf("platen force %.3f N at the start, %.3f N at the end; %lld steps sampled; %d bonds "
               "broken; %.1f s wall\n",
               f_start, f_end, samples, sim.broken_bond_count(), wall);

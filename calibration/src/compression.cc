@@ -28,6 +28,7 @@ bool CompressionOptions::IsValid(std::string* error) const {
   if (!(drop_fraction >= 0.0 && drop_fraction < 1.0)) return fail("drop_fraction must be in [0, 1)");
   if (!(sample_displacement > 0.0)) return fail("sample_displacement must be > 0 m");
   if (!(dt > 0.0)) return fail("dt must be > 0 s");
+  if (!(quasistatic_rolling_eps > 0.0)) return fail("quasistatic_rolling_eps must be > 0 rad/s");
   return true;
 }
 
@@ -137,8 +138,11 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
                                  const CheckpointOptions& ckpt) {
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
-  if (o.method == CompressionMethod::kQuasiStatic)
-    return RunQuasiStaticCompression(block, bonds, o, QuasiStaticOptions{}, nullptr, progress);
+  if (o.method == CompressionMethod::kQuasiStatic) {
+    QuasiStaticOptions qs;
+    qs.rolling_eps_rate = o.quasistatic_rolling_eps;
+    return RunQuasiStaticCompression(block, bonds, o, qs, nullptr, progress);
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   const bool accel = o.method == CompressionMethod::kAccelerated;
   CompressionScene scene = MakeCompressionScene(block, bonds, o);

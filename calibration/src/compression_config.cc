@@ -49,6 +49,8 @@ CompressionOptions ParseCompressionConfig(const toml::table& root, const std::st
   else if (rolling == "none") o.rolling_model = RollingModel::kNone;
   else r.Fail("rolling_model", "expected \"type_a\", \"epsd\" or \"none\", got \"" + rolling + "\"");
   r.RequirePositive("dt", o.dt);
+  o.quasistatic_rolling_eps = r.Number("quasistatic_rolling_eps", o.quasistatic_rolling_eps);
+  r.RequirePositive("quasistatic_rolling_eps", o.quasistatic_rolling_eps);
   o.threads = r.IntegerInRange("threads", 0, 0, 4096);  // 0: OpenMP default
   o.gravity = r.Bool("gravity", true);
   r.Finish();

@@ -39,6 +39,9 @@ struct CompressionOptions {
   // Rolling friction model of every granule interaction (Table 2's coefficients either way):
   // EDEM's standard type A by default; EPSD or none to study its effect on slow tests.
   RollingModel rolling_model = RollingModel::kTypeA;
+  // kQuasiStatic with type A: w_eps of the regularised law -mu_r F_n R w/sqrt(|w|^2 + w_eps^2)
+  // (rad/s; docs/compression.md, "Type A rolling friction in the quasi-static path").
+  double quasistatic_rolling_eps = 1.7e-3;
   int threads = 0;
   bool gravity = true;
 
