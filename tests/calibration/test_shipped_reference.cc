@@ -1,11 +1,13 @@
-// The fast compression paths against the shipped explicit reference
-// (experiments_data/reference/explicit_block_seed1: the explicit engine at the real 5 mm/min,
-// dt = 1 us, 2.4e7 steps; command in experiments_data/README.md) on the full shipped block, up
-// to just past its first fracture: the part of the test that is reproducible (docs/compression.md
-// shows that the crushing peak at 2 mm scatters by +-8 % between nearly identical runs). Also
-// against the 0.5 us run to 0.65 mm (explicit_block_seed1_dt05us), 4.8 % above the 1 us one at
-// the first fracture: the accelerated path meets that too; the quasi-static path does not
-// (7.2 % low, docs/compression.md), so it is checked against the 1 us reference only.
+// The fast compression paths against the shipped references, on the full shipped block:
+// - experiments_data/reference/explicit_block_seed1: the explicit engine at the real 5 mm/min,
+//   dt = 1 us, 2.4e7 steps (command in experiments_data/README.md), and the 0.5 us run to
+//   0.65 mm (explicit_block_seed1_dt05us): the accelerated path meets both at the first
+//   fracture; the quasi-static one the 1 us run only (7 % below the 0.5 us one);
+// - experiments_data/reference/accelerated_block_seed1_dt50ns: the engine at dt = 50 ns, where
+//   its type A first fracture has converged in the step (0.4 % from 25 ns): at 0.5-2 us type A
+//   rolling friction rings around w = 0 and resists rolling less than the law says
+//   (docs/compression.md, "Type A rolling friction and the time step"). The quasi-static path,
+//   which solves the static law, meets this one on the whole 2 mm test.
 #include <gtest/gtest.h>
 
 #include "bond_model/paper_defaults.h"
@@ -67,10 +69,33 @@ TEST(QuasiStaticCompression, ReproducesTheShippedExplicitReferenceToTheFirstFrac
   EXPECT_LT(a.rms_of_fracture, 0.05);
 }
 
+// Issue 3's criteria (RMS difference before the peak <= 5 % of the peak, peak within 5 %) on the
+// whole 2 mm test, against the step-converged engine. Measured: RMS 4.4 %, peak ratio 0.970,
+// first fracture 1.005 (RMS before it 0.27 % of it).
+TEST(QuasiStaticCompression, ReproducesTheStepConvergedEngineOnTheWholeTwoMillimetreTest) {
+  const Block block = LoadBlock(kSource + "/experiments_data/block_seed1.h5");
+  const CompressionResult ref =
+      ReadCompressionRun(kSource + "/experiments_data/reference/accelerated_block_seed1_dt50ns");
+  ASSERT_NEAR(ref.peak_force, 139.89, 0.01);  // what the shipped file holds
+  CompressionOptions o;
+  o.method = CompressionMethod::kQuasiStatic;
+  o.max_displacement = 2.0e-3;
+  o.threads = 1;
+  const CompressionResult qs = RunCompression(block, paper::Table1Bonds(), o);
+  const CurveDifference d = CompareCurves(ref, qs);
+  EXPECT_LT(d.rms_before_peak, 0.05);
+  EXPECT_LT(d.peak, 0.05) << qs.peak_force << " vs " << ref.peak_force << " N";
+  const StrengthFeature fr = FindStrengthFeature(ref.force_N, 5, 0.1);
+  const StrengthFeature fq = FindStrengthFeature(qs.force_N, 5, 0.1);
+  ASSERT_TRUE(fr.fracture);
+  ASSERT_TRUE(fq.fracture);
+  EXPECT_LT(std::abs(fq.force / fr.force - 1), 0.05) << fq.force << " vs " << fr.force << " N";
+}
+
 // With EPSD rolling friction, which both paths treat alike (an elastic spring, no set-valued
-// torque), the quasi-static first fracture is that of the explicit engine (here its accelerated
-// path, within 1 % of the 0.5 us explicit run with type A); it also pins that the quasi-static
-// path applies the configured rolling model (with type A it breaks 7 % lower, docs/compression.md).
+// torque, no ringing), the quasi-static first fracture is that of the explicit engine at any
+// step (here its accelerated path); it also pins that the quasi-static path applies the
+// configured rolling model (with type A it breaks 7 % lower, docs/compression.md).
 TEST(QuasiStaticCompression, ReproducesTheExplicitFirstFractureWithEpsdRollingFriction) {
   const Block block = LoadBlock(kSource + "/experiments_data/block_seed1.h5");
   CompressionOptions o;
