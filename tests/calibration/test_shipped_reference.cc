@@ -2,7 +2,8 @@
 // - experiments_data/reference/explicit_block_seed1: the explicit engine at the real 5 mm/min,
 //   dt = 1 us, 2.4e7 steps (command in experiments_data/README.md), and the 0.5 us run to
 //   0.65 mm (explicit_block_seed1_dt05us): the accelerated path meets both at the first
-//   fracture; the quasi-static one the 1 us run only (7 % below the 0.5 us one);
+//   fracture; the quasi-static one the 1 us run only (7 % below the 0.5 us one); with EPSD
+//   rolling friction the quasi-static path reproduces the 0.5 us run (..._dt05us_epsd);
 // - experiments_data/reference/accelerated_block_seed1_dt50ns: the engine at dt = 50 ns, where
 //   its type A first fracture has converged in the step (0.4 % from 25 ns): at 0.5-2 us type A
 //   rolling friction rings around w = 0 and resists rolling less than the law says
@@ -93,26 +94,28 @@ TEST(QuasiStaticCompression, ReproducesTheStepConvergedEngineOnTheWholeTwoMillim
 }
 
 // With EPSD rolling friction, which both paths treat alike (an elastic spring, no set-valued
-// torque, no ringing), the quasi-static first fracture is that of the explicit engine at any
-// step (here its accelerated path); it also pins that the quasi-static path applies the
-// configured rolling model (with type A it breaks 7 % lower, docs/compression.md).
-TEST(QuasiStaticCompression, ReproducesTheExplicitFirstFractureWithEpsdRollingFriction) {
+// torque, no ringing), the quasi-static path reproduces the real-speed explicit path itself
+// (experiments_data/reference/explicit_block_seed1_dt05us_epsd: 5 mm/min, dt 0.5 us, to 0.65 mm).
+// Measured: first fracture 8.1456 vs 8.1449 N, RMS difference before it 0.002 % of it. Also
+// pins that the quasi-static path applies the configured rolling model (with type A it breaks
+// 7 % lower than this run, docs/compression.md).
+TEST(QuasiStaticCompression, ReproducesTheRealSpeedExplicitPathWithEpsdRollingFriction) {
   const Block block = LoadBlock(kSource + "/experiments_data/block_seed1.h5");
+  const CompressionResult ref =
+      ReadCompressionRun(kSource + "/experiments_data/reference/explicit_block_seed1_dt05us_epsd");
   CompressionOptions o;
   o.rolling_model = RollingModel::kEpsd;
-  o.max_displacement = 0.7e-3;
+  o.max_displacement = 0.65e-3;
   o.threads = 1;
-  o.method = CompressionMethod::kAccelerated;
-  o.speed_factor = 1200;
-  const CompressionResult acc = RunCompression(block, paper::Table1Bonds(), o);
   o.method = CompressionMethod::kQuasiStatic;
   const CompressionResult qs = RunCompression(block, paper::Table1Bonds(), o);
-  const StrengthFeature fa = FindStrengthFeature(acc.force_N, 5, 0.1);
+  const StrengthFeature fr = FindStrengthFeature(ref.force_N, 5, 0.1);
   const StrengthFeature fq = FindStrengthFeature(qs.force_N, 5, 0.1);
-  ASSERT_TRUE(fa.fracture);
+  ASSERT_TRUE(fr.fracture);
   ASSERT_TRUE(fq.fracture);
-  EXPECT_LT(std::abs(fq.force / fa.force - 1), 0.02) << fq.force << " vs " << fa.force << " N";
-  EXPECT_LT(RmsDifferenceUpTo(acc, qs, acc.displacement_m[fa.index]) / fa.force, 0.02);
+  EXPECT_NEAR(fr.force, 8.145, 0.001);  // what the shipped file holds
+  EXPECT_LT(std::abs(fq.force / fr.force - 1), 0.01) << fq.force << " vs " << fr.force << " N";
+  EXPECT_LT(RmsDifferenceUpTo(ref, qs, ref.displacement_m[fr.index]) / fr.force, 0.01);
 }
 
 }  // namespace
