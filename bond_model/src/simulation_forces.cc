@@ -10,6 +10,7 @@
 #include "bond_model/error.h"
 #include "bond_model/simulation.h"
 #include "bond_model/triangle_geometry.h"
+#include "bond_law_inline.h"
 #include "contact_law_inline.h"
 
 namespace bpm {
@@ -24,6 +25,7 @@ int Simulation::ForcePass(double dt, bool kick) {
     bond_ti_.assign(nb, Vec3::Zero());
     bond_tj_.assign(nb, Vec3::Zero());
   }
+  if (static_cast<int>(bond_sec_.size()) != nb) bond_sec_.assign(nb, BondSection(0.0));
   // Failures of this step, per bond (kept between steps: no allocation in the step loop).
   bond_failed_.resize(nb);
   bond_broke_.assign(nb, 0);
@@ -164,6 +166,7 @@ void Simulation::ComputePairForces(double dt) {
 void Simulation::ComputeBondForces(double dt) {
   const int nb = static_cast<int>(bonds_.size());
   const BondParameters& bp = options_.bonds;
+  BondSection* sec = bond_sec_.data();
 #pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     BondState& s = bonds_[b];
@@ -173,9 +176,11 @@ void Simulation::ComputeBondForces(double dt) {
       bond_tj_[b].setZero();
       continue;
     }
-    BondInput in{p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i], p_.w[s.j],
-                 p_.radius[s.i], p_.radius[s.j], dt};
-    const BondOutput out = UpdateBond(bp, in, &s);
+    // The section of the bond's disk, computed again only when its radius changed.
+    if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
+    BondOutput out;
+    UpdateBondInline(bp, sec[b], p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i],
+                     p_.w[s.j], p_.radius[s.i], p_.radius[s.j], dt, &s, /*stress=*/false, &out);
     bond_f_[b] = out.force_on_j;
     bond_ti_[b] = out.torque_on_i;
     bond_tj_[b] = out.torque_on_j;
@@ -414,14 +419,11 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
     }
     if (bonded)
       for (int a = bond_adj_start_[i]; a < bond_adj_start_[i + 1]; ++a) {
-        const int b = bond_adj_[a] >> 1;
-        if (bond_adj_[a] & 1) {
-          f += bond_f_[b];
-          t += bond_tj_[b];
-        } else {
-          f -= bond_f_[b];
-          t += bond_ti_[b];
-        }
+        // Without a branch: f - x is f + (-x) and (-1) x is -x, bit for bit (IEEE 754).
+        const int e = bond_adj_[a], b = e >> 1;
+        const double sign = (e & 1) ? 1.0 : -1.0;
+        f += sign * bond_f_[b];
+        t += ((e & 1) ? bond_tj_ : bond_ti_)[b];
       }
     p_.f[i] = f;
     p_.tq[i] = t;
