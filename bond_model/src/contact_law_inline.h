@@ -32,8 +32,10 @@ inline Vec3 TypeATorque(double mu_r, double fn, double arm, const Vec3& w) {
 
 }  // namespace contact_detail
 
-inline ContactOutput ComputeContactInline(const PairCoefficients& c, const ContactInput& in,
-                                          ContactHistory* h, const ContactOptions& options) {
+// Always inlined: GCC would otherwise keep one out-of-line copy for the pair and wall passes.
+[[gnu::always_inline]] inline ContactOutput ComputeContactInline(
+    const PairCoefficients& c, const ContactInput& in, ContactHistory* h,
+    const ContactOptions& options) {
   using contact_detail::ProjectKeepLength;
   using contact_detail::TypeATorque;
   const Vec3& n = in.normal;

@@ -103,6 +103,10 @@ int Simulation::ForcePass(double dt, bool kick) {
 
 void Simulation::CheckOverlap(int i, int j, double overlap) const {
   const double r = j >= 0 ? std::min(p_.radius[i], p_.radius[j]) : p_.radius[i];
+  const double f = options_.max_overlap_fraction;
+  // Fast exit without the division: overlap < fl(fl(f r) (1 - 1e-9)) < f r (1 - 0.9e-9) gives
+  // overlap / r < f (1 - 0.9e-9), whose rounding cannot exceed f (NaN takes the exact path).
+  if (overlap < f * r * (1.0 - 1e-9)) return;
   const double ratio = overlap / r;
   if (ratio > options_.max_overlap_fraction) {
 #pragma omp critical(bpm_blowup)
@@ -406,14 +410,18 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
     Vec3 t = wall_t_[i];
     // Ascending pair order: first the pairs where i is the second body (their first body is
     // smaller, so they come before i's own pairs), then i's own pairs, contiguous from pair_start_.
+    // No touch test: a pair not in contact has +0 slots (the pair pass zeroes them when the
+    // contact ends, the list build and a restore start from zero), and adding +0 leaves every
+    // value but -0 as it is (subtracting +0 leaves every value). f and t are never -0 here: they
+    // start from a sum with +0-initialised wall slots (x + +0 and +0 - x are never -0 in
+    // round-to-nearest), and a sum is -0 only when both terms are. So the sums are bitwise those
+    // of the touched slots alone.
     for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
       const int k = adj_[a];
-      if (!pair_touch_[k]) continue;
       f += pair_f_[k];
       t += pair_tj_[k];
     }
     for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
-      if (!pair_touch_[k]) continue;
       f -= pair_f_[k];
       t += pair_ti_[k];
     }
