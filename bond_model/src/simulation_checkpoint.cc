@@ -261,9 +261,7 @@ void Simulation::RestoreCheckpoint(const CheckpointData& c) {
   std::fill(pair_touch_.begin(), pair_touch_.end(), 0);
   std::fill(pair_hist_.begin(), pair_hist_.end(), ContactHistory{});
   // A pair not in contact has zero force slots (GatherForces sums them without a touch test).
-  std::fill(pair_f_.begin(), pair_f_.end(), Vec3::Zero());
-  std::fill(pair_ti_.begin(), pair_ti_.end(), Vec3::Zero());
-  std::fill(pair_tj_.begin(), pair_tj_.end(), Vec3::Zero());
+  std::fill(pair_out_.begin(), pair_out_.end(), PairOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   const std::size_t np = c.Ints("sim.pair.i").size();
   const auto pi = ints("sim.pair.i", np), pj = ints("sim.pair.j", np);
   const auto ptd = vecs("sim.pair.tangential_displacement", np),

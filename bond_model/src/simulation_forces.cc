@@ -133,9 +133,9 @@ void Simulation::ComputePairForces(double dt) {
       if (pair_touch_[k]) {
         pair_touch_[k] = 0;
         pair_hist_[k] = ContactHistory{};  // history erased when the bodies separate
-        pair_f_[k].setZero();
-        pair_ti_[k].setZero();
-        pair_tj_[k].setZero();
+        pair_out_[k].f.setZero();
+        pair_out_[k].ti.setZero();
+        pair_out_[k].tj.setZero();
       }
       continue;
     }
@@ -148,8 +148,8 @@ void Simulation::ComputePairForces(double dt) {
     in.overlap = overlap;
     in.arm_i = p_.radius[i] - 0.5 * overlap;
     in.arm_j = p_.radius[j] - 0.5 * overlap;
-    in.r_star = p_.radius[i] * p_.radius[j] / rsum;
-    in.m_star = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+    in.r_star = pair_rstar_[k];  // radius_i radius_j / rsum, from the list build
+    in.m_star = pair_mstar_[k];  // 1 / (inv_mass_i + inv_mass_j)
     const Vec3 xc_i = in.arm_i * n, xc_j = -in.arm_j * n;  // contact point from each centre
     in.v_rel = (p_.v[j] + p_.w[j].cross(xc_j)) - (p_.v[i] + p_.w[i].cross(xc_i));
     in.omega_i = p_.w[i];
@@ -158,9 +158,9 @@ void Simulation::ComputePairForces(double dt) {
     const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
     const ContactOutput out = ComputeContactInline(c, in, &pair_hist_[k], options_.contact);
     pair_touch_[k] = 1;
-    pair_f_[k] = out.force_on_j;
-    pair_ti_[k] = out.torque_on_i;
-    pair_tj_[k] = out.torque_on_j;
+    pair_out_[k].f = out.force_on_j;
+    pair_out_[k].ti = out.torque_on_i;
+    pair_out_[k].tj = out.torque_on_j;
     ++contacts;
   }
 #pragma omp atomic
@@ -417,13 +417,13 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
     // round-to-nearest), and a sum is -0 only when both terms are. So the sums are bitwise those
     // of the touched slots alone.
     for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
-      const int k = adj_[a];
-      f += pair_f_[k];
-      t += pair_tj_[k];
+      const PairOut& o = pair_out_[adj_[a]];
+      f += o.f;
+      t += o.tj;
     }
     for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
-      f -= pair_f_[k];
-      t += pair_ti_[k];
+      f -= pair_out_[k].f;
+      t += pair_out_[k].ti;
     }
     if (bonded)
       for (int a = bond_adj_start_[i]; a < bond_adj_start_[i + 1]; ++a) {

@@ -189,9 +189,16 @@ void Simulation::BuildNeighbors() {
       pair_touch_[b + q] = ts[q];
     }
   }
-  pair_f_.assign(np, Vec3::Zero());
-  pair_ti_.assign(np, Vec3::Zero());
-  pair_tj_.assign(np, Vec3::Zero());
+  pair_out_.assign(np, PairOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+  // Effective radius and mass of each pair (the same expressions the pair pass had per step).
+  pair_rstar_.resize(np);
+  pair_mstar_.resize(np);
+  for (int k = 0; k < np; ++k) {
+    const int i = pair_i_[k], j = pair_j_[k];
+    const double rsum = p_.radius[i] + p_.radius[j];
+    pair_rstar_[k] = p_.radius[i] * p_.radius[j] / rsum;
+    pair_mstar_[k] = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+  }
 
   // Per-particle adjacency of the pairs where the particle is the second body, ascending (its own
   // pairs are contiguous from pair_start_ and come after these in pair order).

@@ -150,7 +150,11 @@ class Simulation {
   std::vector<int> pair_i_, pair_j_;
   std::vector<ContactHistory> pair_hist_;
   std::vector<std::uint8_t> pair_touch_;
-  std::vector<Vec3> pair_f_, pair_ti_, pair_tj_;
+  struct PairOut {                       // a pair's results of this step (+0 when not touching)
+    Vec3 f, ti, tj;                      // force on j, torques on i and j
+  };
+  std::vector<PairOut> pair_out_;        // one array: the gather reads a pair's f and t together
+  std::vector<double> pair_rstar_, pair_mstar_;  // per pair: R* and m*, set by the list build
   std::vector<int> pair_start_;          // CSR by i into the pair arrays (size N+1)
   std::vector<int> adj_start_, adj_;     // per particle: the pairs where it is j, ascending
   std::vector<Vec3> x_at_build_;
