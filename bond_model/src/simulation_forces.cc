@@ -398,6 +398,9 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
   const int n = p_.size();
   const Vec3 g = options_.gravity;
   const bool bonded = !bond_adj_start_.empty();
+  // Fewer than 1 in 5 pairs in contact (contacts_ is complete: the pair pass added to it before
+  // the wall pass's barrier): the touch test predicts well and saves the loads.
+  const bool sparse = 5LL * contacts_ < static_cast<long long>(pair_i_.size());
   int my_bad = -1;
 #pragma omp for schedule(static) nowait
   for (int i = 0; i < n; ++i) {
@@ -410,20 +413,34 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
     Vec3 t = wall_t_[i];
     // Ascending pair order: first the pairs where i is the second body (their first body is
     // smaller, so they come before i's own pairs), then i's own pairs, contiguous from pair_start_.
-    // No touch test: a pair not in contact has +0 slots (the pair pass zeroes them when the
-    // contact ends, the list build and a restore start from zero), and adding +0 leaves every
-    // value but -0 as it is (subtracting +0 leaves every value). f and t are never -0 here: they
-    // start from a sum with +0-initialised wall slots (x + +0 and +0 - x are never -0 in
-    // round-to-nearest), and a sum is -0 only when both terms are. So the sums are bitwise those
-    // of the touched slots alone.
-    for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
-      const PairOut& o = pair_out_[adj_[a]];
-      f += o.f;
-      t += o.tj;
-    }
-    for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
-      f -= pair_out_[k].f;
-      t += pair_out_[k].ti;
+    // With many contacts, no touch test (its branch mispredicts): a pair not in contact has +0
+    // slots (the pair pass zeroes them when the contact ends, the list build and a restore start
+    // from zero), and adding +0 leaves every value but -0 as it is (subtracting +0 leaves every
+    // value). f and t are never -0 here: they start from a sum with +0-initialised wall slots
+    // (x + +0 and +0 - x are never -0 in round-to-nearest), and a sum is -0 only when both terms
+    // are. So both loops give bitwise the sums of the touched slots alone.
+    if (sparse) {
+      for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
+        const int k = adj_[a];
+        if (!pair_touch_[k]) continue;
+        f += pair_out_[k].f;
+        t += pair_out_[k].tj;
+      }
+      for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
+        if (!pair_touch_[k]) continue;
+        f -= pair_out_[k].f;
+        t += pair_out_[k].ti;
+      }
+    } else {
+      for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
+        const PairOut& o = pair_out_[adj_[a]];
+        f += o.f;
+        t += o.tj;
+      }
+      for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
+        f -= pair_out_[k].f;
+        t += pair_out_[k].ti;
+      }
     }
     if (bonded)
       for (int a = bond_adj_start_[i]; a < bond_adj_start_[i + 1]; ++a) {
