@@ -10,6 +10,7 @@
 #include "bond_model/error.h"
 #include "bond_model/simulation.h"
 #include "bond_model/triangle_geometry.h"
+#include "bond_law_inline.h"
 #include "contact_law_inline.h"
 
 namespace bpm {
@@ -24,6 +25,7 @@ int Simulation::ForcePass(double dt, bool kick) {
     bond_ti_.assign(nb, Vec3::Zero());
     bond_tj_.assign(nb, Vec3::Zero());
   }
+  if (static_cast<int>(bond_sec_.size()) != nb) bond_sec_.assign(nb, BondSection(0.0));
   // Failures of this step, per bond (kept between steps: no allocation in the step loop).
   bond_failed_.resize(nb);
   bond_broke_.assign(nb, 0);
@@ -101,6 +103,10 @@ int Simulation::ForcePass(double dt, bool kick) {
 
 void Simulation::CheckOverlap(int i, int j, double overlap) const {
   const double r = j >= 0 ? std::min(p_.radius[i], p_.radius[j]) : p_.radius[i];
+  const double f = options_.max_overlap_fraction;
+  // Fast exit without the division: overlap < fl(fl(f r) (1 - 1e-9)) < f r (1 - 0.9e-9) gives
+  // overlap / r < f (1 - 0.9e-9), whose rounding cannot exceed f (NaN takes the exact path).
+  if (overlap < f * r * (1.0 - 1e-9)) return;
   const double ratio = overlap / r;
   if (ratio > options_.max_overlap_fraction) {
 #pragma omp critical(bpm_blowup)
@@ -127,9 +133,9 @@ void Simulation::ComputePairForces(double dt) {
       if (pair_touch_[k]) {
         pair_touch_[k] = 0;
         pair_hist_[k] = ContactHistory{};  // history erased when the bodies separate
-        pair_f_[k].setZero();
-        pair_ti_[k].setZero();
-        pair_tj_[k].setZero();
+        pair_out_[k].f.setZero();
+        pair_out_[k].ti.setZero();
+        pair_out_[k].tj.setZero();
       }
       continue;
     }
@@ -142,8 +148,8 @@ void Simulation::ComputePairForces(double dt) {
     in.overlap = overlap;
     in.arm_i = p_.radius[i] - 0.5 * overlap;
     in.arm_j = p_.radius[j] - 0.5 * overlap;
-    in.r_star = p_.radius[i] * p_.radius[j] / rsum;
-    in.m_star = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+    in.r_star = pair_rstar_[k];  // radius_i radius_j / rsum, from the list build
+    in.m_star = pair_mstar_[k];  // 1 / (inv_mass_i + inv_mass_j)
     const Vec3 xc_i = in.arm_i * n, xc_j = -in.arm_j * n;  // contact point from each centre
     in.v_rel = (p_.v[j] + p_.w[j].cross(xc_j)) - (p_.v[i] + p_.w[i].cross(xc_i));
     in.omega_i = p_.w[i];
@@ -152,9 +158,9 @@ void Simulation::ComputePairForces(double dt) {
     const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
     const ContactOutput out = ComputeContactInline(c, in, &pair_hist_[k], options_.contact);
     pair_touch_[k] = 1;
-    pair_f_[k] = out.force_on_j;
-    pair_ti_[k] = out.torque_on_i;
-    pair_tj_[k] = out.torque_on_j;
+    pair_out_[k].f = out.force_on_j;
+    pair_out_[k].ti = out.torque_on_i;
+    pair_out_[k].tj = out.torque_on_j;
     ++contacts;
   }
 #pragma omp atomic
@@ -164,6 +170,7 @@ void Simulation::ComputePairForces(double dt) {
 void Simulation::ComputeBondForces(double dt) {
   const int nb = static_cast<int>(bonds_.size());
   const BondParameters& bp = options_.bonds;
+  BondSection* sec = bond_sec_.data();
 #pragma omp for schedule(static) nowait
   for (int b = 0; b < nb; ++b) {
     BondState& s = bonds_[b];
@@ -173,9 +180,11 @@ void Simulation::ComputeBondForces(double dt) {
       bond_tj_[b].setZero();
       continue;
     }
-    BondInput in{p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i], p_.w[s.j],
-                 p_.radius[s.i], p_.radius[s.j], dt};
-    const BondOutput out = UpdateBond(bp, in, &s);
+    // The section of the bond's disk, computed again only when its radius changed.
+    if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
+    BondOutput out;
+    UpdateBondInline(bp, sec[b], p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i],
+                     p_.w[s.j], p_.radius[s.i], p_.radius[s.j], dt, &s, /*stress=*/false, &out);
     bond_f_[b] = out.force_on_j;
     bond_ti_[b] = out.torque_on_i;
     bond_tj_[b] = out.torque_on_j;
@@ -389,6 +398,9 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
   const int n = p_.size();
   const Vec3 g = options_.gravity;
   const bool bonded = !bond_adj_start_.empty();
+  // Fewer than 1 in 5 pairs in contact (contacts_ is complete: the pair pass added to it before
+  // the wall pass's barrier): the touch test predicts well and saves the loads.
+  const bool sparse = 5LL * contacts_ < static_cast<long long>(pair_i_.size());
   int my_bad = -1;
 #pragma omp for schedule(static) nowait
   for (int i = 0; i < n; ++i) {
@@ -401,27 +413,42 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
     Vec3 t = wall_t_[i];
     // Ascending pair order: first the pairs where i is the second body (their first body is
     // smaller, so they come before i's own pairs), then i's own pairs, contiguous from pair_start_.
-    for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
-      const int k = adj_[a];
-      if (!pair_touch_[k]) continue;
-      f += pair_f_[k];
-      t += pair_tj_[k];
-    }
-    for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
-      if (!pair_touch_[k]) continue;
-      f -= pair_f_[k];
-      t += pair_ti_[k];
+    // With many contacts, no touch test (its branch mispredicts): a pair not in contact has +0
+    // slots (the pair pass zeroes them when the contact ends, the list build and a restore start
+    // from zero), and adding +0 leaves every value but -0 as it is (subtracting +0 leaves every
+    // value). f and t are never -0 here: they start from a sum with +0-initialised wall slots
+    // (x + +0 and +0 - x are never -0 in round-to-nearest), and a sum is -0 only when both terms
+    // are. So both loops give bitwise the sums of the touched slots alone.
+    if (sparse) {
+      for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
+        const int k = adj_[a];
+        if (!pair_touch_[k]) continue;
+        f += pair_out_[k].f;
+        t += pair_out_[k].tj;
+      }
+      for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
+        if (!pair_touch_[k]) continue;
+        f -= pair_out_[k].f;
+        t += pair_out_[k].ti;
+      }
+    } else {
+      for (int a = adj_start_[i]; a < adj_start_[i + 1]; ++a) {
+        const PairOut& o = pair_out_[adj_[a]];
+        f += o.f;
+        t += o.tj;
+      }
+      for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
+        f -= pair_out_[k].f;
+        t += pair_out_[k].ti;
+      }
     }
     if (bonded)
       for (int a = bond_adj_start_[i]; a < bond_adj_start_[i + 1]; ++a) {
-        const int b = bond_adj_[a] >> 1;
-        if (bond_adj_[a] & 1) {
-          f += bond_f_[b];
-          t += bond_tj_[b];
-        } else {
-          f -= bond_f_[b];
-          t += bond_ti_[b];
-        }
+        // Without a branch: f - x is f + (-x) and (-1) x is -x, bit for bit (IEEE 754).
+        const int e = bond_adj_[a], b = e >> 1;
+        const double sign = (e & 1) ? 1.0 : -1.0;
+        f += sign * bond_f_[b];
+        t += ((e & 1) ? bond_tj_ : bond_ti_)[b];
       }
     p_.f[i] = f;
     p_.tq[i] = t;
