@@ -1,7 +1,7 @@
 // The fast compression paths against the shipped references, on the full shipped block:
 // - experiments_data/reference/explicit_block_seed1: the explicit engine at the real 5 mm/min,
 //   dt = 1 us, 2.4e7 steps (command in experiments_data/README.md), and the 0.5 us run to
-//   0.65 mm (explicit_block_seed1_dt05us): the accelerated path meets both at the first
+//   2 mm (explicit_block_seed1_dt05us): the accelerated path meets both at the first
 //   fracture; the quasi-static one the 1 us run only (7 % below the 0.5 us one); with EPSD
 //   rolling friction the quasi-static path reproduces the 0.5 us run (..._dt05us_epsd);
 // - experiments_data/reference/accelerated_block_seed1_dt50ns: the engine at dt = 50 ns, where
