@@ -2,6 +2,9 @@
 include(GoogleTest)
 # Per-test time limit (s): the sanitizer build (scripts/test-sanitize) runs 5-20x slower and raises it.
 set(BPMCAL_TEST_TIMEOUT 600 CACHE STRING "ctest time limit of each test, seconds")
+# Scratch folder of the tests (BPMCAL_TEST_TMP); tests that write into it directly need it to exist
+# whichever test runs first in a fresh build folder.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_tmp)
 foreach(module bond_model calibration discharge apps)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cc)
   foreach(src ${TEST_SOURCES})

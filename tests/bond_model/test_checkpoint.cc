@@ -87,6 +87,7 @@ void ExpectSameState(const Simulation& a, const Simulation& b) {
 TEST(SimulationCheckpoint, RestoredRunIsBitwiseIdenticalToTheUninterruptedOne) {
   const std::filesystem::path file =
       std::filesystem::path(BPMCAL_TEST_TMP) / "simulation_checkpoint_state.h5";
+  std::filesystem::create_directories(file.parent_path());  // it may run first in a fresh build
   auto ref = Scene(2);
   Advance(ref.get(), 300);
   ASSERT_GT(ref->contact_count(), 20);  // histories to carry over

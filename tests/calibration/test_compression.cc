@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -48,6 +49,7 @@ TEST(BlockBuilder, ShippedBlockHas182GranulesBondedWithReportedPacking) {
 
 TEST(BlockFile, SaveAndLoadRoundTrip) {
   const Block a = BuildBlock(SmallBlock());
+  std::filesystem::create_directories(BPMCAL_TEST_TMP);  // it may run first in a fresh build
   const std::string path = std::string(BPMCAL_TEST_TMP) + "/block_roundtrip.h5";
   SaveBlock(a, path);
   const Block b = LoadBlock(path);
@@ -60,6 +62,7 @@ TEST(BlockFile, SaveAndLoadRoundTrip) {
 
 TEST(BlockFile, SavingTheSameBlockTwiceGivesTheSameBytes) {
   const Block a = LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
+  std::filesystem::create_directories(BPMCAL_TEST_TMP);
   const std::string p1 = std::string(BPMCAL_TEST_TMP) + "/block_bytes_1.h5";
   const std::string p2 = std::string(BPMCAL_TEST_TMP) + "/block_bytes_2.h5";
   SaveBlock(a, p1);
