@@ -65,19 +65,20 @@ int main(int argc, char** argv) {
   o.dt = dt;
   o.threads = 1;
   CompressionScene scene = MakeCompressionScene(block, paper::Table1Bonds(), o);
+  const double speed = o.SimulatedSpeed();
   Simulation& sim = *scene.sim;
   const int n = block.size();
   std::printf("explicit compression of the shipped block at %.3g mm/min, dt %.3g s: sampling w "
               "from %.3g to %.3g mm past the trigger\n",
-              scene.speed * 6e4, dt, start * 1e3, (start + window) * 1e3);
+              speed * 6e4, dt, start * 1e3, (start + window) * 1e3);
   const auto t0 = std::chrono::steady_clock::now();
   double travel_at_trigger = -1.0;
-  const long long check_every = std::max<long long>(1, std::llround(5e-6 / (scene.speed * dt)));
+  const long long check_every = std::max<long long>(1, std::llround(5e-6 / (speed * dt)));
   // Approach and load to START (the trigger is read every 5 um of travel, as the test does).
   for (;;) {
     sim.Step();
     if (sim.step_count() % check_every != 0) continue;
-    const double travel = scene.speed * sim.time();
+    const double travel = speed * sim.time();
     if (travel_at_trigger < 0.0 && sim.wall_loads()[scene.platen].force.z() > o.trigger_force)
       travel_at_trigger = travel;
     if (travel_at_trigger >= 0.0 && travel - travel_at_trigger >= start) break;
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
   std::vector<Vec3> sum_w(n, Vec3::Zero()), sum_unit(n, Vec3::Zero());
   std::vector<double> sum_w2(n, 0.0);
   long long samples = 0;
-  const long long window_steps = std::llround(window / (scene.speed * dt));
+  const long long window_steps = std::llround(window / (speed * dt));
   for (long long k = 0; k < window_steps; ++k) {
     sim.Step();
     const std::vector<Vec3>& w = sim.particles().w;
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<double> drift, sigma, hold, eps, eps_gauss, hold_qs;
   const double s = static_cast<double>(samples);
-  const double qs_eps = 1.7e-3;  // rad/s, QuasiStaticOptions::rolling_eps_rate (the default)
+  const double qs_eps = o.quasistatic_rolling_eps;  // rad/s, the quasi-static default
   std::FILE* csv = sphere_csv ? std::fopen(sphere_csv, "w") : nullptr;
   if (csv) std::fprintf(csv, "id,z_m,drift_rad_s,sigma_rad_s,hold,eps_rad_s\n");
   for (int i = 0; i < n; ++i) {

@@ -38,7 +38,6 @@ double Interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 }  // namespace
 
-// Least-squares slope through the points up to 30 % of the peak force.
 double CompressionInertialNumberAtPeak(const Block& block, double peak_force_N,
                                        double platen_speed, double density) {
   const double h = block.height();
@@ -47,6 +46,7 @@ double CompressionInertialNumberAtPeak(const Block& block, double peak_force_N,
   return (platen_speed / h) * block.options.diameter * std::sqrt(density / p_peak);
 }
 
+// Least-squares slope through the points up to 30 % of the peak force.
 double CompressionInitialStiffness(const CompressionResult& r) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
@@ -123,8 +123,6 @@ CompressionScene MakeCompressionScene(const Block& block, const BondParameters& 
   platen.normal = -Vec3::UnitZ();
   platen.motion.velocity = Vec3(0, 0, -v);
   scene.platen = sim.AddWall(platen);
-  scene.speed = v;
-  scene.granule_density = urea.density;
   return scene;
 }
 
@@ -138,17 +136,14 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
                                  const CheckpointOptions& ckpt) {
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
-  if (o.method == CompressionMethod::kQuasiStatic) {
-    QuasiStaticOptions qs;
-    qs.rolling_eps_rate = o.quasistatic_rolling_eps;
-    return RunQuasiStaticCompression(block, bonds, o, qs, nullptr, progress);
-  }
+  if (o.method == CompressionMethod::kQuasiStatic)
+    return RunQuasiStaticCompression(block, bonds, o, QuasiStaticOptions{}, nullptr, progress);
   const auto wall_start = std::chrono::steady_clock::now();
   const bool accel = o.method == CompressionMethod::kAccelerated;
   CompressionScene scene = MakeCompressionScene(block, bonds, o);
   Simulation& sim = *scene.sim;
   const int platen_id = scene.platen;
-  const double v = scene.speed;
+  const double v = o.SimulatedSpeed();
   const SimulationOptions& so = sim.options();
 
   CompressionResult r;
@@ -208,7 +203,8 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
   r.initial_stiffness = CompressionInitialStiffness(r);
   r.bonds_broken = sim.broken_bond_count();
   r.steps = sim.step_count();
-  r.max_inertial_number = CompressionInertialNumberAtPeak(block, r.peak_force, v, scene.granule_density);
+  r.max_inertial_number = CompressionInertialNumberAtPeak(block, r.peak_force, v,
+                                                           sim.materials().material(0).density);
   if (accel && r.max_inertial_number > 1e-3)
     r.warnings.push_back("inertial number " + std::to_string(r.max_inertial_number) +
                          " > 1e-3: the test may not be quasi-static at this speed");

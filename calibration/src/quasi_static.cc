@@ -38,7 +38,7 @@ QuasiStaticScene SceneOf(const Block& block, const BondParameters& bonds,
   s.bond_law = bonds;
   s.gravity = o.gravity ? Vec3(0, 0, -9.81) : Vec3::Zero();
   s.platen_z0 = block.height();
-  s.rolling_eps_rate = qs.rolling_eps_rate;
+  s.rolling_eps_rate = o.quasistatic_rolling_eps;
   return s;
 }
 
@@ -158,7 +158,6 @@ CompressionResult RunQuasiStaticCompression(const Block& block, const BondParame
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
   if (!(qs.force_tolerance > 0.0)) ThrowInput("quasi-static: force_tolerance must be > 0 N");
-  if (!(qs.rolling_eps_rate > 0.0)) ThrowInput("quasi-static: rolling_eps_rate must be > 0 rad/s");
   if (qs.max_cuts < 0) ThrowInput("quasi-static: max_cuts must be >= 0");
   const auto wall_start = std::chrono::steady_clock::now();
   QuasiStaticDiagnostics local;

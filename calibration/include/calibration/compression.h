@@ -40,7 +40,7 @@ struct CompressionOptions {
   // EDEM's standard type A by default; EPSD or none to study its effect on slow tests.
   RollingModel rolling_model = RollingModel::kTypeA;
   // kQuasiStatic with type A: w_eps of the regularised law -mu_r F_n R w/sqrt(|w|^2 + w_eps^2)
-  // (rad/s; docs/compression.md, "Type A rolling friction in the quasi-static path").
+  // (rad/s; docs/compression.md, "Type A rolling friction and the time step").
   double quasistatic_rolling_eps = 1.7e-3;
   int threads = 0;
   bool gravity = true;
@@ -67,13 +67,12 @@ struct CompressionResult {
 };
 
 // The explicit/accelerated test as an engine scene: the block's spheres and bonds, the fixed
-// bottom plate and the platen starting at the block's top, descending at o.SimulatedSpeed().
-// RunCompression steps it; diagnostics (bench/bench_rolling_chatter) step the very same scene.
+// bottom plate and the platen starting at the block's top, descending at o.SimulatedSpeed();
+// the granules are material 0 (density scaled for the accelerated path). RunCompression steps
+// it; diagnostics (bench/bench_rolling_chatter) step the very same scene.
 struct CompressionScene {
   std::unique_ptr<Simulation> sim;
   int platen = -1;              // wall index of the platen
-  double speed = 0;             // m/s, simulated platen speed
-  double granule_density = 0;   // kg/m^3, after density scaling
 };
 CompressionScene MakeCompressionScene(const Block& block, const BondParameters& bonds,
                                       const CompressionOptions& o);

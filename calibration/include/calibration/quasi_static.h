@@ -20,7 +20,6 @@ namespace bpm {
 
 struct QuasiStaticOptions {
   double force_tolerance = 1e-6;   // N, largest out-of-balance force (moments: this x 1 mm)
-  double rolling_eps_rate = 1.7e-3;  // rad/s, regularisation of type A rolling friction
   int max_cuts = 1;                // halvings of a platen increment before giving up
   int continuation_steps = 30;     // pseudo-transient continuation steps at most
   int max_unconverged_in_a_row = 20;
