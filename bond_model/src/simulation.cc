@@ -163,13 +163,6 @@ void Simulation::Prepare() {
     bond_adj_[fill[bonds_[b].i]++] = 2 * b;
     bond_adj_[fill[bonds_[b].j]++] = 2 * b + 1;
   }
-  // Bonds by first particle (CSR), ascending: the bond pass's split.
-  bond_first_start_.assign(n + 1, 0);
-  for (const auto& b : bonds_) ++bond_first_start_[b.i + 1];
-  for (int k = 0; k < n; ++k) bond_first_start_[k + 1] += bond_first_start_[k];
-  bond_first_.assign(bonds_.size(), 0);
-  std::copy(bond_first_start_.begin(), bond_first_start_.end() - 1, fill.begin());
-  for (int b = 0; b < static_cast<int>(bonds_.size()); ++b) bond_first_[fill[bonds_[b].i]++] = b;
   bond_f_.assign(bonds_.size(), Vec3::Zero());
   bond_ti_.assign(bonds_.size(), Vec3::Zero());
   bond_tj_.assign(bonds_.size(), Vec3::Zero());
@@ -192,40 +185,25 @@ void Simulation::Step() {
     }
     return (p_.x[i] - x_at_build_[i]).squaredNorm();
   };
-  // The clock moves first (the kick and drift do not read it): the force pass's set-up then
-  // takes this step's wall poses before the region opens.
+  double dmax2 = 0.0;
+  if (Parallel()) {
+#pragma omp parallel for schedule(static) reduction(max : dmax2)
+    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
+  } else {
+    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
+  }
   time_ += dt;
   ++steps_;
-  double dmax2 = 0.0;
+  bool rebuilt = false;
   if (options_.auto_bond && !bonds_formed_ && time_ >= options_.bonds.creation_time) {
-    // The step that forms the bonds: kick and drift, form, rebuild and compute the forces anew.
-#pragma omp parallel for if (Parallel()) schedule(static) reduction(max : dmax2)
-    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
     FormBonds();
     bonds_formed_ = true;
     Prepare();  // rebuilds the list and the bond adjacency; forces of this step are computed below
-    const int bad = ForcePass(dt, /*kick=*/true);
-    if (bad >= 0) BlowUp(bad, "a non-finite position or velocity");
-    return;
+    rebuilt = true;
   }
-  // One parallel region per step: kick and drift, then (unless the list must be rebuilt, which
-  // needs the whole displacement maximum and happens outside) the forces, the second half kick and
-  // the finite check. Every thread reads the same reduced dmax2 after the loop's barrier, so all
-  // take the same branch.
-  BeginForcePass();
-  int bad = -1;
-#pragma omp parallel if (Parallel())
-  {
-#pragma omp for schedule(static) reduction(max : dmax2)
-    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
-    if (!NeedRebuild(dmax2)) ForcePassBody(dt, /*kick=*/true, &bad);
-  }
-  if (NeedRebuild(dmax2)) {
-    BuildNeighbors();
-#pragma omp parallel if (Parallel())
-    ForcePassBody(dt, /*kick=*/true, &bad);
-  }
-  EndForcePass();
+  if (!rebuilt && NeedRebuild(dmax2)) BuildNeighbors();
+  // Forces, then the second half kick and the finite check in the same parallel region.
+  const int bad = ForcePass(dt, /*kick=*/true);
   if (bad >= 0) BlowUp(bad, "a non-finite position or velocity");
 }
 

@@ -18,18 +18,6 @@ namespace bpm {
 void Simulation::ComputeForces(double dt) { ForcePass(dt, /*kick=*/false); }
 
 int Simulation::ForcePass(double dt, bool kick) {
-  BeginForcePass();
-  int bad = -1;
-  // Always a region of its own (of one thread when serial): the passes' work-sharing loops then
-  // bind to it, also when Step is called from inside a caller's parallel loop (calibration runs
-  // several simulations at once), where an orphaned loop would split over the caller's team.
-#pragma omp parallel if (Parallel())
-  ForcePassBody(dt, kick, &bad);
-  EndForcePass();
-  return bad;
-}
-
-void Simulation::BeginForcePass() {
   const int n = p_.size();
   const int nb = static_cast<int>(bonds_.size());
   if (static_cast<int>(bond_f_.size()) != nb) {
@@ -38,10 +26,9 @@ void Simulation::BeginForcePass() {
     bond_tj_.assign(nb, Vec3::Zero());
   }
   if (static_cast<int>(bond_sec_.size()) != nb) bond_sec_.assign(nb, BondSection(0.0));
-  // Failures of this step, per bond (kept between steps: no allocation in the step loop; the bond
-  // pass sets every bond's flag).
+  // Failures of this step, per bond (kept between steps: no allocation in the step loop).
   bond_failed_.resize(nb);
-  bond_broke_.resize(nb);
+  bond_broke_.assign(nb, 0);
   if (static_cast<int>(wall_nslots_.size()) != n) {
     wall_slots_.resize(static_cast<std::size_t>(n) * kWallSlots);
     wall_nslots_.resize(n, 0);
@@ -70,23 +57,20 @@ void Simulation::BeginForcePass() {
   }
   contacts_ = 0;
   wall_overflow_ = false;
-}
-
-void Simulation::ForcePassBody(double dt, bool kick, int* bad) {
+  int bad = -1;
   // Pairs and bonds write their own slots (no barrier between them); the wall pass ends with a
-  // barrier, after which every thread sees the same blow-up state and gathers. The wall loads and
-  // the breakage log need only the slots, so one thread sums them while the others gather.
-  ComputePairForces(dt);
-  ComputeBondForces(dt);
-  ComputeWallForces(dt);
-#pragma omp single nowait
-  WallLoadsAndBreakageLog();
-  GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, bad);
-}
-
-void Simulation::WallLoadsAndBreakageLog() {
-  const int n = p_.size();
-  const int nb = static_cast<int>(bonds_.size());
+  // barrier, after which every thread sees the same blow-up state and gathers.
+  auto body = [&] {
+    ComputePairForces(dt);
+    ComputeBondForces(dt);
+    ComputeWallForces(dt);
+    GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, &bad);
+  };
+  // Always a region of its own (of one thread when serial): the passes' work-sharing loops then
+  // bind to it, also when Step is called from inside a caller's parallel loop (calibration runs
+  // several simulations at once), where an orphaned loop would split over the caller's team.
+#pragma omp parallel if (Parallel())
+  body();
   for (int b = 0; b < nb; ++b)
     if (bond_broke_[b]) {
       const BondOutput& f = bond_failed_[b];
@@ -95,16 +79,13 @@ void Simulation::WallLoadsAndBreakageLog() {
     }
   // Wall loads, summed in particle order.
   for (auto& l : wall_loads_) l = WallLoad{};
-  if (!walls_.empty())
+  if (nw > 0)
     for (int i = 0; i < n; ++i)
       for (int s = 0; s < wall_nslots_[i]; ++s) {
         const WallSlot& slot = wall_slots_[static_cast<std::size_t>(i) * kWallSlots + s];
         wall_loads_[slot.wall].force += slot.force_on_wall;
         wall_loads_[slot.wall].torque += slot.torque_on_wall;
       }
-}
-
-void Simulation::EndForcePass() {
   if (wall_overflow_)
     ThrowSimulation("a particle touches more than 8 wall features at t = " +
                     std::to_string(time_) + " s: mesh too fine for the spheres?");
@@ -117,6 +98,7 @@ void Simulation::EndForcePass() {
     blow_i_ = -1;
     BlowUp(i, s.str());
   }
+  return bad;
 }
 
 void Simulation::CheckOverlap(int i, int j, double overlap) const {
@@ -139,88 +121,76 @@ void Simulation::CheckOverlap(int i, int j, double overlap) const {
 // The passes below are orphaned work-sharing loops, called only inside ForcePass's parallel
 // region (a team of one thread for serial scenes), over whose team they split their loops.
 void Simulation::ComputePairForces(double dt) {
-  const int count = p_.size();
+  const int np = static_cast<int>(pair_i_.size());
   int contacts = 0;
-  // Split by the first particle, as the kick, the wall pass and the gather are (the same static
-  // schedule over the same count): a thread then computes the pairs of the particles whose state
-  // it keeps in its own cache.
 #pragma omp for schedule(static) nowait
-  for (int i = 0; i < count; ++i) {
-    for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
-      const int j = pair_j_[k];
-      const Vec3 d = p_.x[j] - p_.x[i];
-      const double rsum = p_.radius[i] + p_.radius[j];
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= rsum * rsum || !p_.active[i] || !p_.active[j]) {
-        if (pair_touch_[k]) {
-          pair_touch_[k] = 0;
-          pair_hist_[k] = ContactHistory{};  // history erased when the bodies separate
-          pair_out_[k].f.setZero();
-          pair_out_[k].ti.setZero();
-          pair_out_[k].tj.setZero();
-        }
-        continue;
+  for (int k = 0; k < np; ++k) {
+    const int i = pair_i_[k], j = pair_j_[k];
+    const Vec3 d = p_.x[j] - p_.x[i];
+    const double rsum = p_.radius[i] + p_.radius[j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= rsum * rsum || !p_.active[i] || !p_.active[j]) {
+      if (pair_touch_[k]) {
+        pair_touch_[k] = 0;
+        pair_hist_[k] = ContactHistory{};  // history erased when the bodies separate
+        pair_out_[k].f.setZero();
+        pair_out_[k].ti.setZero();
+        pair_out_[k].tj.setZero();
       }
-      const double dist = std::sqrt(dist2);
-      const Vec3 n = d / dist;
-      const double overlap = rsum - dist;
-      CheckOverlap(i, j, overlap);
-      ContactInput in;
-      in.normal = n;
-      in.overlap = overlap;
-      in.arm_i = p_.radius[i] - 0.5 * overlap;
-      in.arm_j = p_.radius[j] - 0.5 * overlap;
-      in.r_star = pair_rstar_[k];  // radius_i radius_j / rsum, from the list build
-      in.m_star = pair_mstar_[k];  // 1 / (inv_mass_i + inv_mass_j)
-      const Vec3 xc_i = in.arm_i * n, xc_j = -in.arm_j * n;  // contact point from each centre
-      in.v_rel = (p_.v[j] + p_.w[j].cross(xc_j)) - (p_.v[i] + p_.w[i].cross(xc_i));
-      in.omega_i = p_.w[i];
-      in.omega_j = p_.w[j];
-      in.dt = dt;
-      const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
-      const ContactOutput out = ComputeContactInline(c, in, &pair_hist_[k], options_.contact);
-      pair_touch_[k] = 1;
-      pair_out_[k].f = out.force_on_j;
-      pair_out_[k].ti = out.torque_on_i;
-      pair_out_[k].tj = out.torque_on_j;
-      ++contacts;
+      continue;
     }
+    const double dist = std::sqrt(dist2);
+    const Vec3 n = d / dist;
+    const double overlap = rsum - dist;
+    CheckOverlap(i, j, overlap);
+    ContactInput in;
+    in.normal = n;
+    in.overlap = overlap;
+    in.arm_i = p_.radius[i] - 0.5 * overlap;
+    in.arm_j = p_.radius[j] - 0.5 * overlap;
+    in.r_star = pair_rstar_[k];  // radius_i radius_j / rsum, from the list build
+    in.m_star = pair_mstar_[k];  // 1 / (inv_mass_i + inv_mass_j)
+    const Vec3 xc_i = in.arm_i * n, xc_j = -in.arm_j * n;  // contact point from each centre
+    in.v_rel = (p_.v[j] + p_.w[j].cross(xc_j)) - (p_.v[i] + p_.w[i].cross(xc_i));
+    in.omega_i = p_.w[i];
+    in.omega_j = p_.w[j];
+    in.dt = dt;
+    const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
+    const ContactOutput out = ComputeContactInline(c, in, &pair_hist_[k], options_.contact);
+    pair_touch_[k] = 1;
+    pair_out_[k].f = out.force_on_j;
+    pair_out_[k].ti = out.torque_on_i;
+    pair_out_[k].tj = out.torque_on_j;
+    ++contacts;
   }
 #pragma omp atomic
   contacts_ += contacts;
 }
 
 void Simulation::ComputeBondForces(double dt) {
+  const int nb = static_cast<int>(bonds_.size());
   const BondParameters& bp = options_.bonds;
   BondSection* sec = bond_sec_.data();
-  const int count = p_.size();
-  // Split by the bond's first particle (bond_first_: every particle's bonds as first particle), as
-  // the pair pass is: a thread mostly reads the state of its own particles. Bonds are
-  // independent, so the order they are computed in changes no result.
 #pragma omp for schedule(static) nowait
-  for (int first = 0; first < count; ++first) {
-    for (int q = bond_first_start_[first]; q < bond_first_start_[first + 1]; ++q) {
-      const int b = bond_first_[q];
-      BondState& s = bonds_[b];
-      bond_broke_[b] = 0;
-      if (s.broken || !p_.active[s.i] || !p_.active[s.j]) {
-        bond_f_[b].setZero();
-        bond_ti_[b].setZero();
-        bond_tj_[b].setZero();
-        continue;
-      }
-      // The section of the bond's disk, computed again only when its radius changed.
-      if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
-      BondOutput out;
-      UpdateBondInline(bp, sec[b], p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i],
-                       p_.w[s.j], p_.radius[s.i], p_.radius[s.j], dt, &s, /*stress=*/false, &out);
-      bond_f_[b] = out.force_on_j;
-      bond_ti_[b] = out.torque_on_i;
-      bond_tj_[b] = out.torque_on_j;
-      if (out.failure != BondFailure::kNone) {
-        bond_broke_[b] = 1;
-        bond_failed_[b] = out;
-      }
+  for (int b = 0; b < nb; ++b) {
+    BondState& s = bonds_[b];
+    if (s.broken || !p_.active[s.i] || !p_.active[s.j]) {
+      bond_f_[b].setZero();
+      bond_ti_[b].setZero();
+      bond_tj_[b].setZero();
+      continue;
+    }
+    // The section of the bond's disk, computed again only when its radius changed.
+    if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
+    BondOutput out;
+    UpdateBondInline(bp, sec[b], p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i],
+                     p_.w[s.j], p_.radius[s.i], p_.radius[s.j], dt, &s, /*stress=*/false, &out);
+    bond_f_[b] = out.force_on_j;
+    bond_ti_[b] = out.torque_on_i;
+    bond_tj_[b] = out.torque_on_j;
+    if (out.failure != BondFailure::kNone) {
+      bond_broke_[b] = 1;
+      bond_failed_[b] = out;
     }
   }
 }

@@ -127,13 +127,6 @@ class Simulation {
   void BuildMeshIndex();
   void GatherForces(bool kick, double dt, int* bad);  // kick: second half kick + finite check
   int ForcePass(double dt_increment, bool kick);     // one parallel region; returns bad or -1
-  // ForcePass in three parts, so that Step can put the first kick and drift in the same region:
-  // serial set-up (array sizes, wall poses), the passes (inside a parallel region, on every
-  // thread of its team), and the serial end (throws what the passes found).
-  void BeginForcePass();
-  void ForcePassBody(double dt_increment, bool kick, int* bad);
-  void EndForcePass();
-  void WallLoadsAndBreakageLog();  // serial; from ForcePassBody's single
   void CheckOverlap(int i, int j, double overlap) const;
   [[noreturn]] void BlowUp(int i, const std::string& what) const;
 
@@ -173,7 +166,6 @@ class Simulation {
   std::vector<BondOutput> bond_failed_;
   std::vector<std::uint8_t> bond_broke_;
   std::vector<int> bond_adj_start_, bond_adj_;
-  std::vector<int> bond_first_start_, bond_first_;  // per particle: the bonds where it is i
 
   // Wall contacts: fixed slots per particle.
   static constexpr int kWallSlots = 8;
