@@ -181,15 +181,13 @@ std::string WriteReferenceComparison(const std::string& dir, const std::string& 
   // The first fracture (the staged calibration's strength feature, staged_fit.h: 5-sample moving
   // average, 10 % drop): the peak of a test that ends at the break, as a texture analyser's
   // break detection does; the full-curve peak above comes from the crushing after it.
-  const CalibrationOptions staged;  // its defaults: one definition of the feature
-  const int kWindow = staged.peak_window;
-  const double kDrop = staged.fracture_drop;
-  const StrengthFeature fa = FindStrengthFeature(ref.force_N, kWindow, kDrop);
-  const StrengthFeature fb = FindStrengthFeature(r.force_N, kWindow, kDrop);
+  const CalibrationOptions staged;  // its defaults, as FindDefaultStrengthFeature takes them
+  const StrengthFeature fa = FindDefaultStrengthFeature(ref.force_N);
+  const StrengthFeature fb = FindDefaultStrengthFeature(r.force_N);
   const bool both = fa.fracture && fb.fracture && fa.force > 0;
   nlohmann::json ff;
-  ff["moving_average_samples"] = kWindow;
-  ff["drop_fraction"] = kDrop;
+  ff["moving_average_samples"] = staged.peak_window;
+  ff["drop_fraction"] = staged.fracture_drop;
   ff["reference_found"] = fa.fracture;
   ff["found"] = fb.fracture;
   if (fa.fracture) {

@@ -25,6 +25,11 @@ double SmoothedPeak(const std::vector<double>& f, int window) {
   return best;
 }
 
+StrengthFeature FindDefaultStrengthFeature(const std::vector<double>& force) {
+  const CalibrationOptions defaults;
+  return FindStrengthFeature(force, defaults.peak_window, defaults.fracture_drop);
+}
+
 StrengthFeature FindStrengthFeature(const std::vector<double>& f, int window, double drop) {
   StrengthFeature out;
   const int n = static_cast<int>(f.size());

@@ -28,7 +28,7 @@ double FirstFracture(CompressionMethod method, RollingModel rolling, double dt) 
   o.max_displacement = 0.7e-3;
   o.threads = 1;
   const CompressionResult r = RunCompression(block, paper::Table1Bonds(), o);
-  const StrengthFeature f = FindStrengthFeature(r.force_N, 5, 0.1);  // comparison.json's feature
+  const StrengthFeature f = FindDefaultStrengthFeature(r.force_N);  // comparison.json's feature
   EXPECT_TRUE(f.fracture);
   return f.force;
 }

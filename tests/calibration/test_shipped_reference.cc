@@ -38,8 +38,8 @@ FractureAgreement CompareWithShippedReference(CompressionMethod method,
   o.max_displacement = 0.8e-3;
   o.threads = 1;
   const CompressionResult r = RunCompression(block, paper::Table1Bonds(), o);
-  const StrengthFeature fa = FindStrengthFeature(ref.force_N, 5, 0.1);
-  const StrengthFeature fb = FindStrengthFeature(r.force_N, 5, 0.1);
+  const StrengthFeature fa = FindDefaultStrengthFeature(ref.force_N);
+  const StrengthFeature fb = FindDefaultStrengthFeature(r.force_N);
   EXPECT_TRUE(fa.fracture);
   EXPECT_TRUE(fb.fracture);
   FractureAgreement a;
@@ -86,8 +86,8 @@ TEST(QuasiStaticCompression, ReproducesTheStepConvergedEngineOnTheWholeTwoMillim
   const CurveDifference d = CompareCurves(ref, qs);
   EXPECT_LT(d.rms_before_peak, 0.05);
   EXPECT_LT(d.peak, 0.05) << qs.peak_force << " vs " << ref.peak_force << " N";
-  const StrengthFeature fr = FindStrengthFeature(ref.force_N, 5, 0.1);
-  const StrengthFeature fq = FindStrengthFeature(qs.force_N, 5, 0.1);
+  const StrengthFeature fr = FindDefaultStrengthFeature(ref.force_N);
+  const StrengthFeature fq = FindDefaultStrengthFeature(qs.force_N);
   ASSERT_TRUE(fr.fracture);
   ASSERT_TRUE(fq.fracture);
   EXPECT_LT(std::abs(fq.force / fr.force - 1), 0.05) << fq.force << " vs " << fr.force << " N";
@@ -109,8 +109,8 @@ TEST(QuasiStaticCompression, ReproducesTheRealSpeedExplicitPathWithEpsdRollingFr
   o.threads = 1;
   o.method = CompressionMethod::kQuasiStatic;
   const CompressionResult qs = RunCompression(block, paper::Table1Bonds(), o);
-  const StrengthFeature fr = FindStrengthFeature(ref.force_N, 5, 0.1);
-  const StrengthFeature fq = FindStrengthFeature(qs.force_N, 5, 0.1);
+  const StrengthFeature fr = FindDefaultStrengthFeature(ref.force_N);
+  const StrengthFeature fq = FindDefaultStrengthFeature(qs.force_N);
   ASSERT_TRUE(fr.fracture);
   ASSERT_TRUE(fq.fracture);
   EXPECT_NEAR(fr.force, 8.145, 0.001);  // what the shipped file holds

@@ -55,6 +55,9 @@ StagedFitResult RunStagedFit(const CalibrationOptions& options,
                              const CalibrationProgress& progress = {});
 
 StrengthFeature FindStrengthFeature(const std::vector<double>& force, int window, double drop);
+// The feature with CalibrationOptions' default window and drop (5 samples, 10 %): the one
+// definition that reports and tests compare curves by.
+StrengthFeature FindDefaultStrengthFeature(const std::vector<double>& force);
 
 // Smoothed peak of a force series: the maximum of its centred moving average of `window`
 // samples (window 1: the plain maximum).
