@@ -18,7 +18,7 @@
 // nothing.
 //
 //   bench_rolling_chatter [DT_US] [START_MM] [WINDOW_MM] [SPHERES.csv]
-//     default 1 us, 0.2 mm, 0.1 mm; SPHERES.csv: one row per sphere (id, drift, sigma, H, eps_i)
+//     default 1 us, 0.2 mm, 0.1 mm; SPHERES.csv: one row per sphere (id, z, drift, sigma, H, eps_i)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,7 +58,12 @@ int main(int argc, char** argv) {
   const double dt = (argc > 1 ? std::atof(argv[1]) : 1.0) * 1e-6;
   const double start = (argc > 2 ? std::atof(argv[2]) : 0.2) * 1e-3;
   const double window = (argc > 3 ? std::atof(argv[3]) : 0.1) * 1e-3;
-  const char* sphere_csv = argc > 4 ? argv[4] : nullptr;
+  // Opened before the run, so that a path that cannot be written fails at once, not after it.
+  std::FILE* csv = argc > 4 ? std::fopen(argv[4], "w") : nullptr;
+  if (argc > 4 && !csv) {
+    std::fprintf(stderr, "bench_rolling_chatter: cannot write %s\n", argv[4]);
+    return 2;
+  }
   const Block block = LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
   CompressionOptions o;
   o.method = CompressionMethod::kExplicit;
@@ -105,7 +110,6 @@ int main(int argc, char** argv) {
   std::vector<double> drift, sigma, hold, eps, eps_gauss, hold_qs;
   const double s = static_cast<double>(samples);
   const double qs_eps = o.quasistatic_rolling_eps;  // rad/s, the quasi-static default
-  std::FILE* csv = sphere_csv ? std::fopen(sphere_csv, "w") : nullptr;
   if (csv) std::fprintf(csv, "id,z_m,drift_rad_s,sigma_rad_s,hold,eps_rad_s\n");
   for (int i = 0; i < n; ++i) {
     const Vec3 mean = sum_w[i] / s;
@@ -119,7 +123,7 @@ int main(int argc, char** argv) {
     hold.push_back(h);
     hold_qs.push_back(d / std::sqrt(d * d + qs_eps * qs_eps));
     const double e = h > 0.0 && h < 1.0 ? d * std::sqrt(1.0 / (h * h) - 1.0) : NAN;
-    if (h > 0.0 && h < 1.0) eps.push_back(e);
+    if (!std::isnan(e)) eps.push_back(e);
     if (csv)
       std::fprintf(csv, "%d,%.6e,%.6e,%.6e,%.6e,%.6e\n", i, sim.particles().x[i].z(), d,
                    std::sqrt(var), h, e);
