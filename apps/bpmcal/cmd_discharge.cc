@@ -21,7 +21,11 @@ struct DischargeArgs {
   std::string config, bonds, block, section = "scoop", out;
   double speed = 21.0, angle = 70.0, duration = 10.0, dt = 2e-6, ground_speed = 0.75;
   double zone_length = 0.2, zone_start = 0.0, drop_speed = 0.6, output_interval = 0.05;
-  int blocks = 20, threads = 0, zones = 10, loose = 0;
+  int blocks = 20, threads = 0, zones = 10, loose = 0, snapshots = 10;
+  int grooves = bpm::WheelOptions{}.grooves;
+  double groove_depth_mm = 1e3 * bpm::WheelOptions{}.groove_depth;
+  double groove_width_mm = 1e3 * bpm::WheelOptions{}.groove_width;
+  double scoop_steep_run_mm = 1e3 * bpm::WheelOptions{}.scoop_steep_run;
   unsigned long long seed = 1;
   bool no_frames = false;
   bpmcal::CheckpointArgs checkpoint;
@@ -41,6 +45,10 @@ void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
   o.section = bpm::ParseGrooveSection(a.section);
   o.speed_rpm = a.speed;
   o.rise_angle_deg = a.angle;
+  o.wheel.grooves = a.grooves;
+  o.wheel.groove_depth = 1e-3 * a.groove_depth_mm;
+  o.wheel.groove_width = 1e-3 * a.groove_width_mm;
+  o.wheel.scoop_steep_run = 1e-3 * a.scoop_steep_run_mm;
   o.duration = a.duration;
   o.dt = a.dt;
   o.ground_speed = a.ground_speed;
@@ -53,6 +61,7 @@ void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
   o.seed = a.seed;
   o.out_dir = a.out;
   o.write_frames = !a.no_frames;
+  o.snapshots = a.snapshots;
   // argv as separate words (as simulate records it), so that `bpmcal rerun` can replay it.
   o.command_line = {"bpmcal"};
   std::istringstream words(bpmcal::CommandLine());
@@ -105,6 +114,18 @@ void AddDischargeCommand(CLI::App& app) {
   sub->add_option("--output-interval", a->output_interval, "Frame/sample interval, s")
       ->capture_default_str();
   sub->add_flag("--no-frames", a->no_frames, "Skip run.h5/run.xdmf");
+  sub->add_option("--grooves", a->grooves, "Number of grooves of the wheel")->capture_default_str();
+  sub->add_option("--groove-depth", a->groove_depth_mm, "Groove depth, mm (docs/geometry.md)")
+      ->capture_default_str();
+  sub->add_option("--groove-width", a->groove_width_mm,
+                  "Groove width (chord at the outer circle), mm")
+      ->capture_default_str();
+  sub->add_option("--scoop-steep-run", a->scoop_steep_run_mm,
+                  "Scoop section: tangential run of the steep face, mm")
+      ->capture_default_str();
+  sub->add_option("--snapshots", a->snapshots,
+                  "SVG section views in OUT/snapshots/, at t = k duration / N, k = 0..N (0: none)")
+      ->capture_default_str();
   sub->add_option("--out", a->out, "Run folder (required)");
   a->checkpoint.Add(sub);
   sub->callback([a, sub] { RunDischargeCommand(sub, *a); });

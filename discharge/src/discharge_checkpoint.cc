@@ -4,6 +4,18 @@
 
 namespace bpm {
 
+namespace {
+
+nlohmann::json DischargerKey(const DischargerOptions& d) {
+  return {d.end_gap, d.housing_gap, d.brush_gap, d.throat_width, d.throat_z, d.top_z,
+          d.top_length, d.top_width, d.roof_z, d.chamber_outer_y, d.housing_end_angle,
+          d.tongue_lip_angle, d.brush_thickness, d.brush_overlap, d.floor_z, d.outlet_z,
+          d.outlet_length, d.outlet_width, d.ground_drop, d.ground_width, d.ground_length,
+          d.ground_behind, d.arc_step};
+}
+
+}  // namespace
+
 std::string DischargeRunKey(const DischargeOptions& o) {
   const BondParameters& b = o.bonds;
   const nlohmann::json j = {
@@ -23,7 +35,12 @@ std::string DischargeRunKey(const DischargeOptions& o) {
       {"block_drop_speed", o.block_drop_speed},
       {"loose_granules", o.loose_granules},
       {"output_interval", o.output_interval},
-      {"write_frames", o.write_frames}};
+      {"write_frames", o.write_frames},
+      {"wheel", {o.wheel.outer_diameter, o.wheel.length, o.wheel.grooves, o.wheel.groove_width,
+                 o.wheel.groove_depth, o.wheel.trapezoid_bottom_width, o.wheel.scoop_steep_run,
+                 o.wheel.mirror_section, o.wheel.right_handed, o.wheel.bore_diameter,
+                 o.wheel.segments_around, o.wheel.slices}},
+      {"discharger", DischargerKey(o.discharger)}};
   return "discharge:" + Sha256Hex(j.dump());
 }
 

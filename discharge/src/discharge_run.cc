@@ -1,6 +1,7 @@
 // RunDischarge: the step loop of a discharge run, the ground bookkeeping and the run folder.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "bond_model/error.h"
 #include "bond_model/manifest.h"
 #include "bond_model/run_output.h"
+#include "bond_model/section_view.h"
 #include "bond_model/svg_plot.h"
 #include "discharge/discharge_checkpoint.h"
 #include "discharge/discharge_run.h"
@@ -54,6 +56,22 @@ DischargeCensus Census(const DischargeScene& sc, const std::vector<std::uint8_t>
     else ++c.falling;
   }
   return c;
+}
+
+// The picture of the discharger now (section_view.h): out_dir/snapshots/t_<time>s.svg.
+void WriteSnapshot(const DischargeOptions& o, const DischargeScene& sc, const DischargeSummary& s) {
+  const Simulation& sim = *sc.sim;
+  char name[64];
+  std::snprintf(name, sizeof name, "t_%.3fs.svg", sim.time());
+  char caption[256];
+  std::snprintf(caption, sizeof caption,
+                "discharge at t = %.3f s: %g r/min, %s section, %g deg; landed %.2f g, "
+                "%d of %d bonds broken",
+                sim.time(), o.speed_rpm, ToString(o.section).c_str(), o.rise_angle_deg,
+                1e3 * s.landed_mass, static_cast<int>(sim.breakage_log().size()), s.bonds_formed);
+  const std::filesystem::path dir = o.out_dir / "snapshots";
+  std::filesystem::create_directories(dir);
+  WriteTextAtomically(dir / name, SectionSnapshotSvg(sim, DischargerSectionViews(o.discharger, sc.ground_z), caption));
 }
 
 void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s) {
@@ -186,7 +204,10 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
                       {"duration_s", o.duration}, {"ground_speed_m_per_s", o.ground_speed},
                       {"zones", o.zones.count}, {"zone_length_m", o.zones.length},
                       {"zone_start_m", o.zones.start}, {"block_drop_speed_m_per_s", o.block_drop_speed},
-                      {"loose_granules", o.loose_granules}};
+                      {"loose_granules", o.loose_granules}, {"grooves", o.wheel.grooves},
+                      {"groove_depth_m", o.wheel.groove_depth},
+                      {"groove_width_m", o.wheel.groove_width},
+                      {"scoop_steep_run_m", o.wheel.scoop_steep_run}};
       if (!o.checkpoint.resuming()) writer->Begin(sim, m);
     }
   }
@@ -216,6 +237,19 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   }
   CheckpointFolder folder(ck.dir);
   if (ck.enabled() && !ck.resuming()) folder.Clear();
+  // Snapshot k is taken at the first step with t >= k duration / snapshots (k = 0 before the
+  // first step); on resume the count follows from the time, so it needs no checkpoint entry.
+  const bool snapshots = o.snapshots > 0 && !o.out_dir.empty();
+  const double snapshot_every = snapshots ? o.duration / o.snapshots : 0.0;
+  long long snapshots_done = -1;
+  if (snapshots) {
+    if (ck.resuming()) {
+      snapshots_done = static_cast<long long>(std::floor((sim.time() + 0.5 * o.dt) / snapshot_every));
+    } else {
+      WriteSnapshot(o, sc, s);
+      snapshots_done = 0;
+    }
+  }
   while (sim.step_count() < total_steps) {
     // A checkpoint holds the state between two iterations of this loop.
     if (ck.enabled() && sim.step_count() > 0 && sim.step_count() % ck.every_steps == 0 &&
@@ -237,6 +271,13 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
     ++interval_steps;
     if (writer) writer->MaybeWrite(sim);
     const double t = sim.time();
+    if (snapshots) {
+      const long long k = static_cast<long long>(std::floor((t + 0.5 * o.dt) / snapshot_every));
+      if (k > snapshots_done && k <= o.snapshots) {
+        WriteSnapshot(o, sc, s);
+        snapshots_done = k;
+      }
+    }
     if (t >= next_sample - 0.5 * o.dt || sim.step_count() == total_steps) {
       s.samples.push_back({t, s.landed_mass, (s.landed_mass - last_landed) / (t - last_t),
                            static_cast<int>(sim.breakage_log().size()),

@@ -32,6 +32,7 @@ bool DischargeOptions::IsValid(std::string* error) const {
   if (!(block_drop_speed >= 0.0)) return fail("block drop speed: must be >= 0 m/s");
   if (loose_granules < 0) return fail("loose granules: must be >= 0");
   if (!(output_interval > 0.0)) return fail("output interval: must be > 0 s");
+  if (snapshots < 0 || snapshots > 10000) return fail("snapshots: must be in [0, 10000]");
   return true;
 }
 

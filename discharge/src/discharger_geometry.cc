@@ -312,4 +312,23 @@ std::vector<std::filesystem::path> WriteDischargerStl(const Discharger& d,
   return written;
 }
 
+std::vector<SectionView> DischargerSectionViews(const DischargerOptions& o, double ground_z) {
+  constexpr double kMargin = 0.010, kPixelsPerMetre = 3000.0;
+  SectionView side;
+  side.title = "across the wheel";
+  side.normal_axis = 0;
+  side.horizontal_axis = 1;
+  side.vertical_axis = 2;
+  side.horizontal = {std::min(o.chamber_outer_y, -0.5 * o.top_width) - kMargin,
+                     0.5 * o.top_width + kMargin};
+  side.vertical = {ground_z - kMargin, o.top_z + kMargin};
+  side.pixels_per_metre = kPixelsPerMetre;
+  SectionView axial = side;
+  axial.title = "along the axis";
+  axial.normal_axis = 1;
+  axial.horizontal_axis = 0;
+  axial.horizontal = {-0.5 * o.top_length - kMargin, 0.5 * o.top_length + kMargin};
+  return {side, axial};
+}
+
 }  // namespace bpm

@@ -1,8 +1,11 @@
-// bpmcal discharge on the command line: bad input exits with code 2.
+// bpmcal discharge on the command line: bad input exits with code 2; the wheel options reach the
+// run.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -19,6 +22,23 @@ int RunDischargeCli(const std::string& args) {
 
 TEST(DischargeCli, UnknownSectionIsBadInput) { EXPECT_EQ(RunDischargeCli("--section hexagon"), 2); }
 TEST(DischargeCli, ZeroBlocksIsBadInput) { EXPECT_EQ(RunDischargeCli("--blocks 0"), 2); }
+TEST(DischargeCli, OverhangingGrooveIsBadInput) {
+  EXPECT_EQ(RunDischargeCli("--groove-depth 10 --groove-width 20"), 2);
+}
+TEST(DischargeCli, NegativeSnapshotCountIsBadInput) {
+  EXPECT_EQ(RunDischargeCli("--snapshots=-1"), 2);
+}
+TEST(DischargeCli, GrooveOptionsReachTheWheelAndTheManifest) {
+  ASSERT_EQ(RunDischargeCli("--blocks 1 --duration 0.002 --snapshots 1 --grooves 6 "
+                            "--groove-depth 8 --groove-width 20 --scoop-steep-run 4"),
+            0);
+  std::ifstream in(std::string(BPMCAL_TEST_TMP) + "/discharge_cli/manifest.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string m = text.str();
+  EXPECT_NE(m.find("\"grooves\": 6"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"groove_depth_m\": 0.008"), std::string::npos) << m;
+}
 TEST(DischargeCli, ShortRunSucceeds) {
   EXPECT_EQ(RunDischargeCli("--blocks 1 --duration 0.002 --no-frames"), 0);
 }

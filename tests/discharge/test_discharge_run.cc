@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "bond_model/error.h"
+#include "discharge/discharge_checkpoint.h"
 #include "discharge/discharge_run.h"
 
 namespace bpm {
@@ -125,6 +128,50 @@ TEST(DischargeRun, WritesTheRunFolder) {
                         "manifest.json"}) {
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
   }
+}
+
+TEST(DischargeRun, WritesOneSnapshotPerTenthOfTheRunWithEverySphereDrawn) {
+  DischargeOptions o = Small(2, 0.004);
+  o.snapshots = 4;
+  o.write_frames = false;
+  o.out_dir = std::filesystem::path(BPMCAL_TEST_TMP) / "discharge_snapshots";
+  std::filesystem::remove_all(o.out_dir);
+  RunDischarge(o);
+  for (const char* name : {"t_0.000s.svg", "t_0.001s.svg", "t_0.002s.svg", "t_0.003s.svg",
+                           "t_0.004s.svg"}) {
+    const auto path = o.out_dir / "snapshots" / name;
+    ASSERT_TRUE(std::filesystem::exists(path)) << name;
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string svg = text.str();
+    int circles = 0;
+    for (auto i = svg.find("<circle"); i != std::string::npos; i = svg.find("<circle", i + 1))
+      ++circles;
+    EXPECT_EQ(circles, 2 * 2 * 182) << name;  // two views, two blocks, nothing landed yet
+    EXPECT_NE(svg.find("across the wheel"), std::string::npos);
+    EXPECT_NE(svg.find("along the axis"), std::string::npos);
+  }
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(o.out_dir / "snapshots"))
+    ++files;
+  EXPECT_EQ(files, 5);
+  o.snapshots = 0;
+  std::filesystem::remove_all(o.out_dir);
+  RunDischarge(o);
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir / "snapshots"));
+}
+
+TEST(DischargeRun, RunKeyChangesWithTheWheelGeometryButNotTheThreads) {
+  DischargeOptions o = Small(2, 0.01);
+  const std::string key = DischargeRunKey(o);
+  o.threads = 2;
+  EXPECT_EQ(DischargeRunKey(o), key);
+  o.wheel.groove_depth *= 1.1;
+  EXPECT_NE(DischargeRunKey(o), key);
+  o = Small(2, 0.01);
+  o.discharger.brush_gap *= 2.0;
+  EXPECT_NE(DischargeRunKey(o), key);
 }
 
 TEST(DischargeRun, IsBitwiseIdenticalOnOneAndTwoThreads) {

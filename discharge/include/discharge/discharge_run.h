@@ -47,6 +47,8 @@ struct DischargeOptions {
   double output_interval = 0.05;                       // s, frames and time-series samples
   std::filesystem::path out_dir;                       // run folder; empty: write nothing
   bool write_frames = true;                            // run.h5 / run.xdmf through RunWriter
+  int snapshots = 10;  // SVG section views in out_dir/snapshots/ at t = k duration / snapshots,
+                       // k = 0..snapshots (docs/discharge.md); 0: none
   std::vector<std::string> command_line;               // echoed in the manifest
   std::string bonds_file;                              // where `bonds` came from (manifest input)
   CheckpointOptions checkpoint;                        // --checkpoint-every / --resume

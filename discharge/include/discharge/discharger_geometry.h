@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "bond_model/mesh.h"
+#include "bond_model/section_view.h"
 #include "bond_model/vec.h"
 #include "discharge/wheel_geometry.h"
 
@@ -114,6 +115,11 @@ struct Discharger {
 // bad STL.
 Discharger BuildDischarger(const WheelOptions& wheel, const DischargerOptions& options = {},
                            const DischargerPartFiles& files = {});
+
+// The two section views of a discharger picture (section_view.h): across the wheel at its middle
+// (x = 0; y to the right, z up) and through the axis (y = 0; x to the right, z up), each window
+// the box's rim and the chamber wall plus 10 mm, down to 10 mm below the ground.
+std::vector<SectionView> DischargerSectionViews(const DischargerOptions& options, double ground_z);
 
 // Writes box.stl, tongue.stl, brush.stl, outlet.stl, ground.stl (and wheel.stl if with_wheel) in
 // `dir` (created if missing), millimetres, atomically. Returns the paths written.
