@@ -26,6 +26,8 @@ struct DischargeArgs {
   double groove_depth_mm = 1e3 * bpm::WheelOptions{}.groove_depth;
   double groove_width_mm = 1e3 * bpm::WheelOptions{}.groove_width;
   double scoop_steep_run_mm = 1e3 * bpm::WheelOptions{}.scoop_steep_run;
+  double throat_width_mm = 1e3 * bpm::DischargerOptions{}.throat_width;
+  double brush_gap_mm = 1e3 * bpm::DischargerOptions{}.brush_gap;
   unsigned long long seed = 1;
   bool no_frames = false;
   bpmcal::CheckpointArgs checkpoint;
@@ -49,6 +51,8 @@ void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
   o.wheel.groove_depth = 1e-3 * a.groove_depth_mm;
   o.wheel.groove_width = 1e-3 * a.groove_width_mm;
   o.wheel.scoop_steep_run = 1e-3 * a.scoop_steep_run_mm;
+  o.discharger.throat_width = 1e-3 * a.throat_width_mm;
+  o.discharger.brush_gap = 1e-3 * a.brush_gap_mm;
   o.duration = a.duration;
   o.dt = a.dt;
   o.ground_speed = a.ground_speed;
@@ -122,6 +126,11 @@ void AddDischargeCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--scoop-steep-run", a->scoop_steep_run_mm,
                   "Scoop section: tangential run of the steep face, mm")
+      ->capture_default_str();
+  sub->add_option("--throat-width", a->throat_width_mm,
+                  "Width of the box's throat over the wheel (along y), mm (docs/geometry.md)")
+      ->capture_default_str();
+  sub->add_option("--brush-gap", a->brush_gap_mm, "Gap between the brush and the wheel, mm")
       ->capture_default_str();
   sub->add_option("--snapshots", a->snapshots,
                   "SVG section views in OUT/snapshots/, at t = k duration / N, k = 0..N (0: none)")

@@ -207,7 +207,9 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
                       {"loose_granules", o.loose_granules}, {"grooves", o.wheel.grooves},
                       {"groove_depth_m", o.wheel.groove_depth},
                       {"groove_width_m", o.wheel.groove_width},
-                      {"scoop_steep_run_m", o.wheel.scoop_steep_run}};
+                      {"scoop_steep_run_m", o.wheel.scoop_steep_run},
+                      {"throat_width_m", o.discharger.throat_width},
+                      {"brush_gap_m", o.discharger.brush_gap}};
       if (!o.checkpoint.resuming()) writer->Begin(sim, m);
     }
   }

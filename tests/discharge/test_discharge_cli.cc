@@ -25,12 +25,15 @@ TEST(DischargeCli, ZeroBlocksIsBadInput) { EXPECT_EQ(RunDischargeCli("--blocks 0
 TEST(DischargeCli, OverhangingGrooveIsBadInput) {
   EXPECT_EQ(RunDischargeCli("--groove-depth 10 --groove-width 20"), 2);
 }
+TEST(DischargeCli, ThroatWiderThanTheHousingIsBadInput) {
+  EXPECT_EQ(RunDischargeCli("--throat-width 70"), 2);  // > 2 (R + housing gap) = 62 mm
+}
 TEST(DischargeCli, NegativeSnapshotCountIsBadInput) {
   EXPECT_EQ(RunDischargeCli("--snapshots=-1"), 2);
 }
 TEST(DischargeCli, GrooveOptionsReachTheWheelAndTheManifest) {
   ASSERT_EQ(RunDischargeCli("--blocks 1 --duration 0.002 --snapshots 1 --grooves 6 "
-                            "--groove-depth 8 --groove-width 20 --scoop-steep-run 4"),
+                            "--groove-depth 8 --groove-width 20 --scoop-steep-run 4 --throat-width 50"),
             0);
   std::ifstream in(std::string(BPMCAL_TEST_TMP) + "/discharge_cli/manifest.json");
   std::stringstream text;
@@ -38,6 +41,7 @@ TEST(DischargeCli, GrooveOptionsReachTheWheelAndTheManifest) {
   const std::string m = text.str();
   EXPECT_NE(m.find("\"grooves\": 6"), std::string::npos) << m;
   EXPECT_NE(m.find("\"groove_depth_m\": 0.008"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"throat_width_m\": 0.05"), std::string::npos) << m;
 }
 TEST(DischargeCli, ShortRunSucceeds) {
   EXPECT_EQ(RunDischargeCli("--blocks 1 --duration 0.002 --no-frames"), 0);
