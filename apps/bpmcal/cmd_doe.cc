@@ -208,6 +208,7 @@ void RunRunCommand(const RunArgs& a) {
   base.blocks = a.blocks;
   base.threads = a.threads;
   base.write_frames = false;
+  base.snapshots = 1;  // the first and the last picture of each row (0.6 MB each for 20 blocks)
   base.command_line = {bpmcal::CommandLine()};
   std::string why;
   if (!base.IsValid(&why)) bpm::ThrowInput("doe run: " + why);
