@@ -61,8 +61,7 @@ DischargeCensus Census(const DischargeScene& sc, const std::vector<std::uint8_t>
 // The picture of the discharger now (section_view.h): out_dir/snapshots/t_<time>s.svg.
 void WriteSnapshot(const DischargeOptions& o, const DischargeScene& sc, const DischargeSummary& s) {
   const Simulation& sim = *sc.sim;
-  char name[64];
-  std::snprintf(name, sizeof name, "t_%.3fs.svg", sim.time());
+  const std::string name = SnapshotFileName(sim.time(), o.duration / o.snapshots);
   char caption[256];
   std::snprintf(caption, sizeof caption,
                 "discharge at t = %.3f s: %g r/min, %s section, %g deg; landed %.2f g, "
@@ -155,6 +154,17 @@ std::string DischargeSummary::BriefReport() const {
     << " g/rev (Eq. 3: " << 1e3 * eq3_mass_per_revolution << " g/rev); torque "
     << mean_wheel_torque << " N m; " << steps << " steps in " << wall_seconds << " s\n";
   return s.str();
+}
+
+std::string SnapshotFileName(double t, double spacing) {
+  // Snapshot k is taken at the first step with t >= k spacing (within half a step), so with a
+  // spacing of at least 10^-d the times rounded to d decimals differ (two reals a grid step or
+  // more apart never round to the same grid point).
+  int decimals = 3;
+  while (decimals < 9 && spacing * (1.0 + 1e-9) < std::pow(10.0, -decimals)) ++decimals;
+  char name[64];
+  std::snprintf(name, sizeof name, "t_%.*fs.svg", decimals, t);
+  return name;
 }
 
 DischargeSummary RunDischarge(const DischargeOptions& o,

@@ -33,6 +33,10 @@ bool DischargeOptions::IsValid(std::string* error) const {
   if (loose_granules < 0) return fail("loose granules: must be >= 0");
   if (!(output_interval > 0.0)) return fail("output interval: must be > 0 s");
   if (snapshots < 0 || snapshots > 10000) return fail("snapshots: must be in [0, 10000]");
+  if (snapshots > 0 && duration / snapshots < dt * (1.0 - 1e-9))
+    return fail("snapshots: at most one per time step (duration / snapshots = " +
+                std::to_string(duration / snapshots) + " s is below dt = " + std::to_string(dt) +
+                " s)");
   return true;
 }
 

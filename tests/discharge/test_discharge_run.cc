@@ -3,7 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "bond_model/error.h"
@@ -162,6 +164,21 @@ TEST(DischargeRun, WritesOneSnapshotPerTenthOfTheRunWithEverySphereDrawn) {
   EXPECT_FALSE(std::filesystem::exists(o.out_dir / "snapshots"));
 }
 
+TEST(DischargeSnapshots, FileNamesNeverCollideHoweverCloseTheSnapshots) {
+  EXPECT_EQ(SnapshotFileName(1.0, 1.0), "t_1.000s.svg");
+  EXPECT_EQ(SnapshotFileName(0.002, 0.001), "t_0.002s.svg");
+  EXPECT_EQ(SnapshotFileName(0.0002, 0.0001), "t_0.0002s.svg");
+  // The most snapshots IsValid allows (10000) over a short run, at the times the run takes them
+  // (the first 2 us step at or after k spacing).
+  for (const double duration : {10.0, 1.0, 0.1, 0.02}) {  // 0.02: one snapshot per step
+    const double spacing = duration / 10000, dt = 2e-6;
+    std::set<std::string> names;
+    for (int k = 0; k <= 10000; ++k)
+      names.insert(SnapshotFileName(std::ceil(k * spacing / dt - 0.5) * dt, spacing));
+    EXPECT_EQ(names.size(), 10001u) << "duration " << duration;
+  }
+}
+
 TEST(DischargeRun, RunKeyChangesWithTheWheelGeometryButNotTheThreads) {
   DischargeOptions o = Small(2, 0.01);
   const std::string key = DischargeRunKey(o);
@@ -204,6 +221,12 @@ TEST(DischargeOptions, RejectsBadInput) {
   o = Small(2, 0.1);
   o.block_file.clear();
   EXPECT_FALSE(o.IsValid(&why));
+  o = Small(2, 0.01);  // 10000 snapshots of a 0.01 s run: two per 2 us step
+  o.snapshots = 10000;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("at most one per time step"), std::string::npos) << why;
+  o.snapshots = 5000;  // one per step
+  EXPECT_TRUE(o.IsValid(&why)) << why;
   EXPECT_THROW(ReadDischargeBlock("/nonexistent/block.h5"), Error);
 }
 

@@ -133,6 +133,11 @@ DischargeScene BuildDischargeScene(const DischargeOptions& options, const Discha
 // Uniform random rotation (Shoemake) from three uniforms in [0, 1).
 Mat3 RandomRotation(double u1, double u2, double u3);
 
+// File name of the snapshot taken at time t (s) when snapshots are `spacing` s apart:
+// "t_1.000s.svg"; 3 decimals, more when the spacing needs them (up to 9), so that the names of
+// one run never collide.
+std::string SnapshotFileName(double t, double spacing);
+
 // Runs the discharge and, when out_dir is set, writes the run folder (docs/discharge.md).
 DischargeSummary RunDischarge(const DischargeOptions& options,
                               const std::function<void(const DischargeProgress&)>& progress = {});
