@@ -59,9 +59,10 @@ DischargeCensus Census(const DischargeScene& sc, const std::vector<std::uint8_t>
 }
 
 // The picture of the discharger now (section_view.h): out_dir/snapshots/t_<time>s.svg.
-void WriteSnapshot(const DischargeOptions& o, const DischargeScene& sc, const DischargeSummary& s) {
+void WriteSnapshot(const DischargeOptions& o, const DischargeScene& sc, const DischargeSummary& s,
+                   double spacing) {
   const Simulation& sim = *sc.sim;
-  const std::string name = SnapshotFileName(sim.time(), o.duration / o.snapshots);
+  const std::string name = SnapshotFileName(sim.time(), spacing);
   char caption[256];
   std::snprintf(caption, sizeof caption,
                 "discharge at t = %.3f s: %g r/min, %s section, %g deg; landed %.2f g, "
@@ -258,7 +259,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
     if (ck.resuming()) {
       snapshots_done = static_cast<long long>(std::floor((sim.time() + 0.5 * o.dt) / snapshot_every));
     } else {
-      WriteSnapshot(o, sc, s);
+      WriteSnapshot(o, sc, s, snapshot_every);
       snapshots_done = 0;
     }
   }
@@ -286,7 +287,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
     if (snapshots) {
       const long long k = static_cast<long long>(std::floor((t + 0.5 * o.dt) / snapshot_every));
       if (k > snapshots_done && k <= o.snapshots) {
-        WriteSnapshot(o, sc, s);
+        WriteSnapshot(o, sc, s, snapshot_every);
         snapshots_done = k;
       }
     }

@@ -1,9 +1,9 @@
 // Discharge scene and short runs: wheel motion, block placement, mass bookkeeping, determinism.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
 #include <numbers>
 #include <set>
 #include <sstream>
