@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bond_law_inline.h"
+#include "bond_pass.h"
 
 namespace bpm {
 
@@ -11,11 +12,13 @@ double BondParameters::DiskRadius(double r_i, double r_j) const {
   return disk_scale > 0.0 ? disk_scale * std::min(r_i, r_j) : disk_radius;
 }
 
-BondSection::BondSection(double r_b)
-    : radius(r_b),
-      area(M_PI * r_b * r_b),
-      polar_moment(M_PI * r_b * r_b * r_b * r_b / 2.0),
-      moment_of_inertia(M_PI * r_b * r_b * r_b * r_b / 4.0) {}
+BondSection::BondSection(double r_b) {
+  const bond_pass::RawSection s = bond_pass::SectionOf(r_b);  // one formula for both passes
+  radius = s.radius;
+  area = s.area;
+  polar_moment = s.polar_moment;
+  moment_of_inertia = s.moment_of_inertia;
+}
 
 using bond_detail::Rodrigues;
 

@@ -10,7 +10,7 @@
 #include "bond_model/error.h"
 #include "bond_model/simulation.h"
 #include "bond_model/triangle_geometry.h"
-#include "bond_law_inline.h"
+#include "bond_pass.h"
 #include "contact_law_inline.h"
 
 namespace bpm {
@@ -168,31 +168,32 @@ void Simulation::ComputePairForces(double dt) {
 }
 
 void Simulation::ComputeBondForces(double dt) {
+  // The vectorised pass (bond_pass.h): bitwise UpdateBondInline on every bond, four at a time.
   const int nb = static_cast<int>(bonds_.size());
   const BondParameters& bp = options_.bonds;
-  BondSection* sec = bond_sec_.data();
+  bond_pass::Args a;
+  a.normal_stiffness_per_area = bp.normal_stiffness_per_area;
+  a.shear_stiffness_per_area = bp.shear_stiffness_per_area;
+  a.critical_normal_stress = bp.critical_normal_stress;
+  a.critical_shear_stress = bp.critical_shear_stress;
+  a.breakable = bp.breakable;
+  a.dt = dt;
+  a.bonds = reinterpret_cast<bond_pass::RawBond*>(bonds_.data());
+  a.sections = reinterpret_cast<bond_pass::RawSection*>(bond_sec_.data());
+  a.x = p_.x.data()->data();
+  a.v = p_.v.data()->data();
+  a.w = p_.w.data()->data();
+  a.radius = p_.radius.data();
+  a.active = p_.active.data();
+  a.force_on_j = bond_f_.data()->data();
+  a.torque_on_i = bond_ti_.data()->data();
+  a.torque_on_j = bond_tj_.data()->data();
+  a.broke = bond_broke_.data();
+  a.failed = reinterpret_cast<bond_pass::RawOutput*>(bond_failed_.data());
+  constexpr int kChunk = 64;  // bonds per work item (a multiple of the kernel's 4 lanes)
+  const int nchunks = (nb + kChunk - 1) / kChunk;
 #pragma omp for schedule(static) nowait
-  for (int b = 0; b < nb; ++b) {
-    BondState& s = bonds_[b];
-    if (s.broken || !p_.active[s.i] || !p_.active[s.j]) {
-      bond_f_[b].setZero();
-      bond_ti_[b].setZero();
-      bond_tj_[b].setZero();
-      continue;
-    }
-    // The section of the bond's disk, computed again only when its radius changed.
-    if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
-    BondOutput out;
-    UpdateBondInline(bp, sec[b], p_.x[s.i], p_.x[s.j], p_.v[s.i], p_.v[s.j], p_.w[s.i],
-                     p_.w[s.j], p_.radius[s.i], p_.radius[s.j], dt, &s, /*stress=*/false, &out);
-    bond_f_[b] = out.force_on_j;
-    bond_ti_[b] = out.torque_on_i;
-    bond_tj_[b] = out.torque_on_j;
-    if (out.failure != BondFailure::kNone) {
-      bond_broke_[b] = 1;
-      bond_failed_[b] = out;
-    }
-  }
+  for (int c = 0; c < nchunks; ++c) bond_pass::Run(a, c * kChunk, std::min(nb, (c + 1) * kChunk));
 }
 
 namespace {

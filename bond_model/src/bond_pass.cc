@@ -1,0 +1,61 @@
+// The bond pass's run-time choice of kernel, and the checks that its mirror structs have the
+// layout of the engine's (bond_pass.h).
+#include "bond_pass.h"
+
+#include <cstddef>
+
+#include "bond_model/bond_law.h"
+#include "bond_model/vec.h"
+
+namespace bpm::bond_pass {
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winvalid-offsetof"  // BondState holds Eigen vectors
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
+static_assert(sizeof(RawBond) == sizeof(BondState));
+static_assert(offsetof(RawBond, i) == offsetof(BondState, i));
+static_assert(offsetof(RawBond, j) == offsetof(BondState, j));
+static_assert(offsetof(RawBond, disk_radius) == offsetof(BondState, disk_radius));
+static_assert(offsetof(RawBond, normal_force) == offsetof(BondState, normal_force));
+static_assert(offsetof(RawBond, shear_force) == offsetof(BondState, shear_force));
+static_assert(offsetof(RawBond, twist_moment) == offsetof(BondState, twist_moment));
+static_assert(offsetof(RawBond, bending_moment) == offsetof(BondState, bending_moment));
+static_assert(offsetof(RawBond, axis) == offsetof(BondState, axis));
+static_assert(offsetof(RawBond, length) == offsetof(BondState, length));
+static_assert(offsetof(RawBond, broken) == offsetof(BondState, broken));
+static_assert(sizeof(RawSection) == sizeof(BondSection));
+static_assert(offsetof(RawSection, radius) == offsetof(BondSection, radius));
+static_assert(offsetof(RawSection, area) == offsetof(BondSection, area));
+static_assert(offsetof(RawSection, polar_moment) == offsetof(BondSection, polar_moment));
+static_assert(offsetof(RawSection, moment_of_inertia) ==
+              offsetof(BondSection, moment_of_inertia));
+static_assert(sizeof(RawOutput) == sizeof(BondOutput));
+static_assert(offsetof(RawOutput, force_on_j) == offsetof(BondOutput, force_on_j));
+static_assert(offsetof(RawOutput, torque_on_i) == offsetof(BondOutput, torque_on_i));
+static_assert(offsetof(RawOutput, torque_on_j) == offsetof(BondOutput, torque_on_j));
+static_assert(offsetof(RawOutput, sigma) == offsetof(BondOutput, sigma));
+static_assert(offsetof(RawOutput, tau) == offsetof(BondOutput, tau));
+static_assert(offsetof(RawOutput, contact_point) == offsetof(BondOutput, contact_point));
+static_assert(offsetof(RawOutput, failure) == offsetof(BondOutput, failure));
+#pragma GCC diagnostic pop
+static_assert(sizeof(BondFailure) == 1 && static_cast<int>(BondFailure::kTensionBending) == 1 &&
+              static_cast<int>(BondFailure::kShearTwist) == 2);
+
+bool HaveAvx2() {
+#if defined(__x86_64__)
+  static const bool have = __builtin_cpu_supports("avx2");
+  return have;
+#else
+  return false;
+#endif
+}
+
+void Run(const Args& a, int begin, int end) {
+  if (HaveAvx2()) {
+    RunAvx2(a, begin, end);
+  } else {
+    RunGeneric(a, begin, end);
+  }
+}
+
+}  // namespace bpm::bond_pass

@@ -1,0 +1,76 @@
+// The engine's bond pass, vectorised: UpdateBondInline (bond_law_inline.h) on four bonds at a
+// time, lane by lane the same operations in the same order, so that every bond's result is bitwise
+// the scalar one (IEEE 754 +, -, *, / and sqrt are correctly rounded in every lane; no FMA
+// contraction; sin and cos come from the same libm calls). Two builds of one kernel
+// (bond_pass_kernel.inc): bond_pass_generic.cc at the project's baseline ISA and
+// bond_pass_avx2.cc with -mavx2, picked at run time (Run). Private to bond_model/src.
+//
+// The kernel's files include no Eigen: an inline function compiled with -mavx2 in one file and
+// without it in another would be one symbol to the linker, and the AVX copy could be called on a
+// CPU without AVX. So the kernel sees the engine's data as plain doubles through the mirror
+// structs below, whose layout bond_pass.cc checks against BondState and Vec3.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace bpm::bond_pass {
+
+// Mirrors BondState (bond_law.h), field for field.
+struct RawBond {
+  int i, j;
+  double disk_radius;
+  double normal_force;
+  double shear_force[3];
+  double twist_moment;
+  double bending_moment[3];
+  double axis[3];
+  double length;
+  bool broken;
+};
+
+// Mirrors BondSection: A = pi R_B^2, J = pi R_B^4 / 2, I = J / 2.
+struct RawSection {
+  double radius, area, polar_moment, moment_of_inertia;
+};
+inline RawSection SectionOf(double r_b) {
+  return {r_b, M_PI * r_b * r_b, M_PI * r_b * r_b * r_b * r_b / 2.0,
+          M_PI * r_b * r_b * r_b * r_b / 4.0};
+}
+
+// Mirrors BondOutput.
+struct RawOutput {
+  double force_on_j[3], torque_on_i[3], torque_on_j[3];
+  double sigma, tau;
+  double contact_point[3];
+  std::uint8_t failure;  // BondFailure: 1 tension/bending, 2 shear/twist
+};
+
+struct Args {
+  // BondParameters
+  double normal_stiffness_per_area, shear_stiffness_per_area;
+  double critical_normal_stress, critical_shear_stress;
+  bool breakable;
+  double dt;
+  // State, updated in place: bonds and their sections (refreshed when the disk radius changed).
+  RawBond* bonds;
+  RawSection* sections;
+  // Particles: Vec3 arrays as 3 doubles each.
+  const double *x, *v, *w, *radius;
+  const std::uint8_t* active;
+  // Out, per bond: force on j, torques on i and j (3 doubles each; zero for a broken bond or one
+  // with an inactive sphere); broke[b] = 1 and failed[b] (all its fields) when the bond broke
+  // this step.
+  double *force_on_j, *torque_on_i, *torque_on_j;
+  std::uint8_t* broke;
+  RawOutput* failed;
+};
+
+// Bonds [begin, end), on the best kernel this CPU runs.
+void Run(const Args& a, int begin, int end);
+// The two builds, for the tests; RunAvx2 only where HaveAvx2().
+void RunGeneric(const Args& a, int begin, int end);
+void RunAvx2(const Args& a, int begin, int end);
+bool HaveAvx2();
+
+}  // namespace bpm::bond_pass

@@ -1,0 +1,238 @@
+// The body of the vectorised bond pass (bond_pass.h), included by bond_pass_generic.cc and
+// bond_pass_avx2.cc with BPM_BOND_PASS_FN set to the function to define. Each line below is the
+// line of UpdateBondInline (bond_law_inline.h) beside it in the comment, on four bonds at once:
+// the same operations on the same operands in the same order, with Eigen's order of evaluation
+// spelled out (dot = (x x' + y y') + z z', cross as Eigen's MatrixBase::cross, v * s per
+// component). Branches become lane selects. Test: BondPassKernel.* (tests/bond_model).
+//
+// No Eigen and no header with inline code of the engine here (bond_pass.h says why).
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "bond_pass.h"
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+#pragma GCC diagnostic ignored "-Wpsabi"  // no vector crosses a function boundary: all inline
+
+namespace bpm::bond_pass {
+namespace {
+
+constexpr int kLanes = 4;
+typedef double vd __attribute__((vector_size(32)));
+typedef long long vm __attribute__((vector_size(32)));  // lane masks: all ones or zero
+
+struct v3 {
+  vd x, y, z;
+};
+
+[[gnu::always_inline]] inline vd Sel(vm m, vd a, vd b) {  // m ? a : b
+  return (vd)(((vm)a & m) | ((vm)b & ~m));
+}
+[[gnu::always_inline]] inline v3 Sel(vm m, const v3& a, const v3& b) {
+  return {Sel(m, a.x, b.x), Sel(m, a.y, b.y), Sel(m, a.z, b.z)};
+}
+[[gnu::always_inline]] inline vd Sqrt(vd a) {
+#if defined(__AVX__)
+  return (vd)_mm256_sqrt_pd((__m256d)a);
+#else
+  vd r;
+  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
+  return r;
+#endif
+}
+[[gnu::always_inline]] inline vd Abs(vd a) {  // std::abs: the sign bit cleared
+  const long long mask = 0x7fffffffffffffffLL;
+  return (vd)((vm)a & (vm){mask, mask, mask, mask});
+}
+[[gnu::always_inline]] inline v3 operator+(const v3& a, const v3& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+[[gnu::always_inline]] inline v3 operator-(const v3& a, const v3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+[[gnu::always_inline]] inline v3 operator-(const v3& a) { return {-a.x, -a.y, -a.z}; }
+[[gnu::always_inline]] inline v3 operator*(const v3& a, vd s) {  // a_k s (= s a_k, exactly)
+  return {a.x * s, a.y * s, a.z * s};
+}
+[[gnu::always_inline]] inline v3 operator/(const v3& a, vd s) {
+  return {a.x / s, a.y / s, a.z / s};
+}
+[[gnu::always_inline]] inline vd Dot(const v3& a, const v3& b) {
+  return (a.x * b.x + a.y * b.y) + a.z * b.z;
+}
+[[gnu::always_inline]] inline v3 Cross(const v3& a, const v3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Rodrigues::operator(): v c + axis x v s + axis (axis . v)(1 - c), or v where `identity`.
+[[gnu::always_inline]] inline v3 Rotate(vm identity, const v3& axis, vd c, vd s,
+                                        const v3& v) {
+  const v3 k = Cross(axis, v);
+  const vd d = Dot(axis, v);
+  const vd one_minus_c = 1.0 - c;
+  const v3 r = (v * c + k * s) + (axis * d) * one_minus_c;
+  return Sel(identity, v, r);
+}
+
+[[gnu::always_inline]] inline v3 Gather3(const double* p, const int* id) {
+  const double *p0 = p + 3 * id[0], *p1 = p + 3 * id[1], *p2 = p + 3 * id[2],
+               *p3 = p + 3 * id[3];
+  return {vd{p0[0], p1[0], p2[0], p3[0]}, vd{p0[1], p1[1], p2[1], p3[1]},
+          vd{p0[2], p1[2], p2[2], p3[2]}};
+}
+[[gnu::always_inline]] inline void Store3(double* p, const v3& v, int l) {
+  p[0] = v.x[l];
+  p[1] = v.y[l];
+  p[2] = v.z[l];
+}
+
+}  // namespace
+
+void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
+  const double sn = a.normal_stiffness_per_area, st = a.shear_stiffness_per_area;
+  const double dt = a.dt;
+  for (int b0 = begin; b0 < end; b0 += kLanes) {
+    // Lanes past `end` repeat the last bond and store nothing; lanes whose bond is broken or has
+    // an inactive sphere compute on its stale values and store zero forces.
+    int idx[kLanes], ii[kLanes], jj[kLanes];
+    bool used[kLanes], live[kLanes];
+    RawBond* bond[kLanes];
+    const RawSection* sec[kLanes];
+    bool any_live = false;
+    for (int l = 0; l < kLanes; ++l) {
+      used[l] = b0 + l < end;
+      idx[l] = used[l] ? b0 + l : end - 1;
+      bond[l] = &a.bonds[idx[l]];
+      ii[l] = bond[l]->i;
+      jj[l] = bond[l]->j;
+      live[l] = used[l] && !bond[l]->broken && a.active[ii[l]] && a.active[jj[l]];
+      // The section of the bond's disk, computed again only when its radius changed.
+      RawSection& s = a.sections[idx[l]];
+      if (live[l] && !(s.radius == bond[l]->disk_radius)) s = SectionOf(bond[l]->disk_radius);
+      sec[l] = &s;
+      any_live = any_live || live[l];
+    }
+    if (!any_live) {
+      for (int l = 0; l < kLanes; ++l)
+        if (used[l]) {
+          std::memset(a.force_on_j + 3 * idx[l], 0, 3 * sizeof(double));
+          std::memset(a.torque_on_i + 3 * idx[l], 0, 3 * sizeof(double));
+          std::memset(a.torque_on_j + 3 * idx[l], 0, 3 * sizeof(double));
+        }
+      continue;
+    }
+#define BPM_LANES(expr) vd{bond[0]->expr, bond[1]->expr, bond[2]->expr, bond[3]->expr}
+#define BPM_SEC(field) vd{sec[0]->field, sec[1]->field, sec[2]->field, sec[3]->field}
+    const v3 x_i = Gather3(a.x, ii), x_j = Gather3(a.x, jj);
+    const v3 v_i = Gather3(a.v, ii), v_j = Gather3(a.v, jj);
+    const v3 w_i = Gather3(a.w, ii), w_j = Gather3(a.w, jj);
+    const vd r_i = {a.radius[ii[0]], a.radius[ii[1]], a.radius[ii[2]], a.radius[ii[3]]};
+    const vd r_j = {a.radius[jj[0]], a.radius[jj[1]], a.radius[jj[2]], a.radius[jj[3]]};
+    const vd area = BPM_SEC(area), polar = BPM_SEC(polar_moment),
+             inertia = BPM_SEC(moment_of_inertia), disk = BPM_SEC(radius);
+
+    const v3 d = x_j - x_i;                                      // d = x_j - x_i
+    const vd len = Sqrt(Dot(d, d));                              // len = d.norm()
+    const v3 n = d / len;                                        // n = d / len
+    const v3 xc = x_i + n * (r_i + 0.5 * ((len - r_i) - r_j));  // xc = x_i + n (r_i + ...)
+    const v3 v_rel = (v_j + Cross(w_j, xc - x_j)) - (v_i + Cross(w_i, xc - x_i));
+    vd length = BPM_LANES(length);
+    length = Sel(length <= 0.0, len, length);                    // a bond set up by hand
+    const vd stretch = len - length;
+    const v3 vt = v_rel - n * Dot(v_rel, n);                     // v_rel - v_rel.dot(n) n
+    const v3 w_rel = w_j - w_i;
+    const vd wn = Dot(w_rel, n);
+    const v3 wt = w_rel - n * wn;
+
+    // Turn with the bond: tilt (Rodrigues::FromTo(axis, n)), then spin (About(n, spin)).
+    const vd spin = (0.5 * Dot(w_i + w_j, n)) * dt;
+    const v3 axis_old = {BPM_LANES(axis[0]), BPM_LANES(axis[1]), BPM_LANES(axis[2])};
+    const v3 k = Cross(axis_old, n);
+    const vd tilt_s = Sqrt(Dot(k, k));
+    const vm tilt_id = tilt_s < 1e-300;  // same direction
+    const vd tilt_c = Dot(axis_old, n);
+    const v3 tilt_axis = k / tilt_s;
+    const vm turn_id = spin == 0.0;
+    vd turn_c, turn_s;
+    for (int l = 0; l < kLanes; ++l) {
+      turn_c[l] = std::cos(spin[l]);
+      turn_s[l] = std::sin(spin[l]);
+    }
+    v3 sf = {BPM_LANES(shear_force[0]), BPM_LANES(shear_force[1]), BPM_LANES(shear_force[2])};
+    v3 bm = {BPM_LANES(bending_moment[0]), BPM_LANES(bending_moment[1]),
+             BPM_LANES(bending_moment[2])};
+    sf = Rotate(turn_id, n, turn_c, turn_s, Rotate(tilt_id, tilt_axis, tilt_c, tilt_s, sf));
+    bm = Rotate(turn_id, n, turn_c, turn_s, Rotate(tilt_id, tilt_axis, tilt_c, tilt_s, bm));
+    sf = sf - n * Dot(sf, n);                                    // sf -= sf.dot(n) n
+    bm = bm - n * Dot(bm, n);
+
+    // Increments (EDEM Bonding V2).
+    vd nf = BPM_LANES(normal_force);
+    nf = nf - (stretch * sn) * area;                             // F_n -= stretch S_n A
+    sf = sf - vt * ((st * area) * dt);                           // F_t -= v_t (S_t A dt)
+    vd tw = BPM_LANES(twist_moment);
+    tw = tw - ((wn * st) * polar) * dt;                          // M_n -= w_n S_t J dt
+    bm = bm - wt * ((sn * inertia) * dt);                        // M_t -= w_t (S_n I dt)
+#undef BPM_LANES
+#undef BPM_SEC
+
+    const v3 f = n * nf + sf;                                    // F_n n + F_t
+    const v3 m = n * tw + bm;                                    // M_n n + M_t
+    const v3 t_j = m + Cross(xc - x_j, f);
+    const v3 t_i = -m + Cross(xc - x_i, -f);
+
+    // Breakage (EDEM): sigma_c < -F_n/A + |M_t| R_B / I, or tau_c < |F_t|/A + |M_n| R_B / J.
+    vd sigma = {}, tau = {};
+    if (a.breakable) {
+      sigma = (-nf) / area + (Sqrt(Dot(bm, bm)) * disk) / inertia;
+      tau = Sqrt(Dot(sf, sf)) / area + (Abs(tw) * disk) / polar;
+    }
+
+    for (int l = 0; l < kLanes; ++l) {
+      if (!used[l]) continue;
+      const int b = idx[l];
+      if (!live[l]) {
+        std::memset(a.force_on_j + 3 * b, 0, 3 * sizeof(double));
+        std::memset(a.torque_on_i + 3 * b, 0, 3 * sizeof(double));
+        std::memset(a.torque_on_j + 3 * b, 0, 3 * sizeof(double));
+        continue;
+      }
+      RawBond& s = *bond[l];
+      s.normal_force = nf[l];
+      Store3(s.shear_force, sf, l);
+      s.twist_moment = tw[l];
+      Store3(s.bending_moment, bm, l);
+      Store3(s.axis, n, l);
+      s.length = len[l];
+      Store3(a.force_on_j + 3 * b, f, l);
+      Store3(a.torque_on_i + 3 * b, t_i, l);
+      Store3(a.torque_on_j + 3 * b, t_j, l);
+      if (a.breakable) {
+        std::uint8_t failure = 0;
+        if (sigma[l] > a.critical_normal_stress) {
+          failure = 1;
+        } else if (tau[l] > a.critical_shear_stress) {
+          failure = 2;
+        }
+        if (failure != 0) {
+          s.broken = true;
+          a.broke[b] = 1;
+          RawOutput& r = a.failed[b];
+          Store3(r.force_on_j, f, l);
+          Store3(r.torque_on_i, t_i, l);
+          Store3(r.torque_on_j, t_j, l);
+          Store3(r.contact_point, xc, l);
+          r.sigma = sigma[l];
+          r.tau = tau[l];
+          r.failure = failure;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace bpm::bond_pass
