@@ -12,13 +12,16 @@ target_link_libraries(bpm_bond_model PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
 bpmcal_target_defaults(bpm_bond_model)
 # errno is never read after a math call: sqrt inlines to one instruction (results unchanged).
 target_compile_options(bpm_bond_model PRIVATE -fno-math-errno)
-# The vectorised bond pass (src/bond_pass.h): its two builds must not contract a * b + c into an
-# FMA (bitwise the scalar law); the AVX2 one is picked at run time on CPUs that have AVX2. The
-# mirror structs alias the engine's (layout checked in bond_pass.cc): no strict-aliasing games.
-set_source_files_properties(src/bond_pass_generic.cc src/bond_pass_avx2.cc PROPERTIES
+# The vectorised bond and pair passes (src/bond_pass.h, src/pair_pass.h): their builds must not
+# contract a * b + c into an FMA (bitwise the scalar laws); the AVX2 ones are picked at run time
+# on CPUs that have AVX2. The mirror structs alias the engine's (layouts checked at compile
+# time): no strict-aliasing assumptions in those files.
+set_source_files_properties(src/bond_pass_generic.cc src/bond_pass_avx2.cc
+  src/pair_pass_generic.cc src/pair_pass_avx2.cc PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-strict-aliasing")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_property(SOURCE src/bond_pass_avx2.cc APPEND PROPERTY COMPILE_OPTIONS -mavx2)
+  set_property(SOURCE src/bond_pass_avx2.cc src/pair_pass_avx2.cc APPEND PROPERTY
+    COMPILE_OPTIONS -mavx2)
 endif()
 if(BPMCAL_NATIVE)
   # Eigen's alignment as in the other (SSE2) targets, so that types shared with them keep one ABI.

@@ -6,6 +6,7 @@
 
 #include "bond_model/bond_law.h"
 #include "bond_model/vec.h"
+#include "cpu_features.h"
 
 namespace bpm::bond_pass {
 
@@ -41,17 +42,8 @@ static_assert(offsetof(RawOutput, failure) == offsetof(BondOutput, failure));
 static_assert(sizeof(BondFailure) == 1 && static_cast<int>(BondFailure::kTensionBending) == 1 &&
               static_cast<int>(BondFailure::kShearTwist) == 2);
 
-bool HaveAvx2() {
-#if defined(__x86_64__)
-  static const bool have = __builtin_cpu_supports("avx2");
-  return have;
-#else
-  return false;
-#endif
-}
-
 void Run(const Args& a, int begin, int end) {
-  if (HaveAvx2()) {
+  if (CpuHasAvx2()) {
     RunAvx2(a, begin, end);
   } else {
     RunGeneric(a, begin, end);

@@ -68,9 +68,8 @@ struct Args {
 
 // Bonds [begin, end), on the best kernel this CPU runs.
 void Run(const Args& a, int begin, int end);
-// The two builds, for the tests; RunAvx2 only where HaveAvx2().
+// The two builds, for the tests; RunAvx2 only where CpuHasAvx2() (cpu_features.h).
 void RunGeneric(const Args& a, int begin, int end);
 void RunAvx2(const Args& a, int begin, int end);
-bool HaveAvx2();
 
 }  // namespace bpm::bond_pass

@@ -21,74 +21,7 @@
 namespace bpm::bond_pass {
 namespace {
 
-constexpr int kLanes = 4;
-typedef double vd __attribute__((vector_size(32)));
-typedef long long vm __attribute__((vector_size(32)));  // lane masks: all ones or zero
-
-struct v3 {
-  vd x, y, z;
-};
-
-[[gnu::always_inline]] inline vd Sel(vm m, vd a, vd b) {  // m ? a : b
-  return (vd)(((vm)a & m) | ((vm)b & ~m));
-}
-[[gnu::always_inline]] inline v3 Sel(vm m, const v3& a, const v3& b) {
-  return {Sel(m, a.x, b.x), Sel(m, a.y, b.y), Sel(m, a.z, b.z)};
-}
-[[gnu::always_inline]] inline vd Sqrt(vd a) {
-#if defined(__AVX__)
-  return (vd)_mm256_sqrt_pd((__m256d)a);
-#else
-  vd r;
-  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
-  return r;
-#endif
-}
-[[gnu::always_inline]] inline vd Abs(vd a) {  // std::abs: the sign bit cleared
-  const long long mask = 0x7fffffffffffffffLL;
-  return (vd)((vm)a & (vm){mask, mask, mask, mask});
-}
-[[gnu::always_inline]] inline v3 operator+(const v3& a, const v3& b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-[[gnu::always_inline]] inline v3 operator-(const v3& a, const v3& b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-[[gnu::always_inline]] inline v3 operator-(const v3& a) { return {-a.x, -a.y, -a.z}; }
-[[gnu::always_inline]] inline v3 operator*(const v3& a, vd s) {  // a_k s (= s a_k, exactly)
-  return {a.x * s, a.y * s, a.z * s};
-}
-[[gnu::always_inline]] inline v3 operator/(const v3& a, vd s) {
-  return {a.x / s, a.y / s, a.z / s};
-}
-[[gnu::always_inline]] inline vd Dot(const v3& a, const v3& b) {
-  return (a.x * b.x + a.y * b.y) + a.z * b.z;
-}
-[[gnu::always_inline]] inline v3 Cross(const v3& a, const v3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
-// Rodrigues::operator(): v c + axis x v s + axis (axis . v)(1 - c), or v where `identity`.
-[[gnu::always_inline]] inline v3 Rotate(vm identity, const v3& axis, vd c, vd s,
-                                        const v3& v) {
-  const v3 k = Cross(axis, v);
-  const vd d = Dot(axis, v);
-  const vd one_minus_c = 1.0 - c;
-  const v3 r = (v * c + k * s) + (axis * d) * one_minus_c;
-  return Sel(identity, v, r);
-}
-
-[[gnu::always_inline]] inline v3 Gather3(const double* p, const int* id) {
-  const double *p0 = p + 3 * id[0], *p1 = p + 3 * id[1], *p2 = p + 3 * id[2],
-               *p3 = p + 3 * id[3];
-  return {vd{p0[0], p1[0], p2[0], p3[0]}, vd{p0[1], p1[1], p2[1], p3[1]},
-          vd{p0[2], p1[2], p2[2], p3[2]}};
-}
-[[gnu::always_inline]] inline void Store3(double* p, const v3& v, int l) {
-  p[0] = v.x[l];
-  p[1] = v.y[l];
-  p[2] = v.z[l];
-}
+#include "simd_lanes.inc"
 
 }  // namespace
 
@@ -130,8 +63,7 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     const v3 x_i = Gather3(a.x, ii), x_j = Gather3(a.x, jj);
     const v3 v_i = Gather3(a.v, ii), v_j = Gather3(a.v, jj);
     const v3 w_i = Gather3(a.w, ii), w_j = Gather3(a.w, jj);
-    const vd r_i = {a.radius[ii[0]], a.radius[ii[1]], a.radius[ii[2]], a.radius[ii[3]]};
-    const vd r_j = {a.radius[jj[0]], a.radius[jj[1]], a.radius[jj[2]], a.radius[jj[3]]};
+    const vd r_i = Gather(a.radius, ii), r_j = Gather(a.radius, jj);
     const vd area = BPM_SEC(area), polar = BPM_SEC(polar_moment),
              inertia = BPM_SEC(moment_of_inertia), disk = BPM_SEC(radius);
 

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "bond_model/simulation.h"
 #include "bond_model/triangle_geometry.h"
 #include "bond_pass.h"
+#include "pair_pass.h"
 #include "contact_law_inline.h"
 
 namespace bpm {
@@ -121,48 +123,45 @@ void Simulation::CheckOverlap(int i, int j, double overlap) const {
 // The passes below are orphaned work-sharing loops, called only inside ForcePass's parallel
 // region (a team of one thread for serial scenes), over whose team they split their loops.
 void Simulation::ComputePairForces(double dt) {
+  // The vectorised pass (pair_pass.h): bitwise ComputeContactInline on every contact.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winvalid-offsetof"  // PairOut holds Eigen vectors
+  static_assert(sizeof(PairOut) == sizeof(pair_pass::RawPairOut));
+  static_assert(offsetof(PairOut, f) == offsetof(pair_pass::RawPairOut, f));
+  static_assert(offsetof(PairOut, ti) == offsetof(pair_pass::RawPairOut, ti));
+  static_assert(offsetof(PairOut, tj) == offsetof(pair_pass::RawPairOut, tj));
+#pragma GCC diagnostic pop
   const int np = static_cast<int>(pair_i_.size());
+  if (np == 0) return;
+  pair_pass::Args a;
+  a.pair_i = pair_i_.data();
+  a.pair_j = pair_j_.data();
+  a.r_star = pair_rstar_.data();  // radius_i radius_j / rsum, from the list build
+  a.m_star = pair_mstar_.data();  // 1 / (inv_mass_i + inv_mass_j)
+  a.history = reinterpret_cast<pair_pass::RawHistory*>(pair_hist_.data());
+  a.touch = pair_touch_.data();
+  a.out = reinterpret_cast<pair_pass::RawPairOut*>(pair_out_.data());
+  a.x = p_.x.data()->data();
+  a.v = p_.v.data()->data();
+  a.w = p_.w.data()->data();
+  a.radius = p_.radius.data();
+  a.active = p_.active.data();
+  a.material = p_.material.data();
+  a.coefficients = reinterpret_cast<const pair_pass::RawCoefficients*>(&materials_.pair(0, 0));
+  a.materials = materials_.size();
+  a.clip_zero = options_.contact.clip == NormalForceClip::kZero;
+  a.dt = dt;
+  a.max_overlap_fraction = options_.max_overlap_fraction;
+  a.check_overlap = [](void* sim, int i, int j, double overlap) {
+    static_cast<const Simulation*>(sim)->CheckOverlap(i, j, overlap);
+  };
+  a.context = this;
+  constexpr int kChunk = 256;  // pairs per work item
+  const int nchunks = (np + kChunk - 1) / kChunk;
   int contacts = 0;
 #pragma omp for schedule(static) nowait
-  for (int k = 0; k < np; ++k) {
-    const int i = pair_i_[k], j = pair_j_[k];
-    const Vec3 d = p_.x[j] - p_.x[i];
-    const double rsum = p_.radius[i] + p_.radius[j];
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= rsum * rsum || !p_.active[i] || !p_.active[j]) {
-      if (pair_touch_[k]) {
-        pair_touch_[k] = 0;
-        pair_hist_[k] = ContactHistory{};  // history erased when the bodies separate
-        pair_out_[k].f.setZero();
-        pair_out_[k].ti.setZero();
-        pair_out_[k].tj.setZero();
-      }
-      continue;
-    }
-    const double dist = std::sqrt(dist2);
-    const Vec3 n = d / dist;
-    const double overlap = rsum - dist;
-    CheckOverlap(i, j, overlap);
-    ContactInput in;
-    in.normal = n;
-    in.overlap = overlap;
-    in.arm_i = p_.radius[i] - 0.5 * overlap;
-    in.arm_j = p_.radius[j] - 0.5 * overlap;
-    in.r_star = pair_rstar_[k];  // radius_i radius_j / rsum, from the list build
-    in.m_star = pair_mstar_[k];  // 1 / (inv_mass_i + inv_mass_j)
-    const Vec3 xc_i = in.arm_i * n, xc_j = -in.arm_j * n;  // contact point from each centre
-    in.v_rel = (p_.v[j] + p_.w[j].cross(xc_j)) - (p_.v[i] + p_.w[i].cross(xc_i));
-    in.omega_i = p_.w[i];
-    in.omega_j = p_.w[j];
-    in.dt = dt;
-    const PairCoefficients& c = materials_.pair(p_.material[i], p_.material[j]);
-    const ContactOutput out = ComputeContactInline(c, in, &pair_hist_[k], options_.contact);
-    pair_touch_[k] = 1;
-    pair_out_[k].f = out.force_on_j;
-    pair_out_[k].ti = out.torque_on_i;
-    pair_out_[k].tj = out.torque_on_j;
-    ++contacts;
-  }
+  for (int c = 0; c < nchunks; ++c)
+    contacts += pair_pass::Run(a, c * kChunk, std::min(np, (c + 1) * kChunk));
 #pragma omp atomic
   contacts_ += contacts;
 }

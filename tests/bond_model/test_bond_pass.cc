@@ -14,6 +14,7 @@
 
 #include "../../bond_model/src/bond_law_inline.h"
 #include "../../bond_model/src/bond_pass.h"
+#include "../../bond_model/src/cpu_features.h"
 #include "bond_model/bond_law.h"
 #include "bond_model/vec.h"
 
@@ -195,7 +196,7 @@ void ExpectSame(const Result& want, const Result& got) {
 std::vector<std::pair<std::string, Kernel>> Kernels() {
   std::vector<std::pair<std::string, Kernel>> k = {{"generic", &bond_pass::RunGeneric},
                                                    {"dispatched", &bond_pass::Run}};
-  if (bond_pass::HaveAvx2()) k.push_back({"avx2", &bond_pass::RunAvx2});
+  if (CpuHasAvx2()) k.push_back({"avx2", &bond_pass::RunAvx2});
   return k;
 }
 

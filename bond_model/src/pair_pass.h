@@ -1,0 +1,60 @@
+// The engine's sphere-sphere contact pass, vectorised: for each pair of the neighbour list, the
+// Hertz-Mindlin law of ComputeContactInline (contact_law_inline.h) as the scalar pair pass in
+// simulation_forces.cc applied it, on four contacts at a time, lane by lane the same operations in
+// the same order: every pair's history and loads are bitwise the scalar ones. Pairs not in
+// contact are sorted out first, so the lanes carry contacts only. Two builds of one kernel
+// (pair_pass_kernel.inc): pair_pass_generic.cc and pair_pass_avx2.cc (-mavx2), picked at run time
+// (Run). No Eigen in the kernel's files (bond_pass.h says why): the engine's data are seen
+// through the mirror structs below, whose layout pair_pass.cc and the engine check. Private to
+// bond_model/src.
+#pragma once
+
+#include <cstdint>
+
+namespace bpm::pair_pass {
+
+// Mirrors PairCoefficients (material.h); rolling: RollingModel (0 none, 1 type A, 2 EPSD).
+struct RawCoefficients {
+  double e_star, g_star, beta, mu_s, mu_r;
+  int rolling;
+};
+// Mirrors ContactHistory (contact_law.h).
+struct RawHistory {
+  double tangential_displacement[3];
+  double rolling_moment[3];
+};
+// Mirrors Simulation::PairOut: force on j, torques on i and j (+0 when not touching).
+struct RawPairOut {
+  double f[3], ti[3], tj[3];
+};
+
+struct Args {
+  // The pair list and its per-pair data (simulation.h).
+  const int *pair_i, *pair_j;
+  const double *r_star, *m_star;
+  RawHistory* history;
+  std::uint8_t* touch;
+  RawPairOut* out;
+  // Particles: Vec3 arrays as 3 doubles each.
+  const double *x, *v, *w, *radius;
+  const std::uint8_t* active;
+  const int* material;
+  // Coefficients of material pair (a, b) at coefficients[a * materials + b].
+  const RawCoefficients* coefficients;
+  int materials;
+  bool clip_zero;  // NormalForceClip::kZero
+  double dt;
+  // Overlap check: called for a contact whose overlap is not surely below
+  // max_overlap_fraction x the smaller radius (the engine's CheckOverlap decides).
+  double max_overlap_fraction;
+  void (*check_overlap)(void* context, int i, int j, double overlap);
+  void* context;
+};
+
+// Pairs [begin, end), on the best kernel this CPU runs; returns how many are in contact.
+int Run(const Args& a, int begin, int end);
+// The two builds, for the tests; RunAvx2 only where CpuHasAvx2() (cpu_features.h).
+int RunGeneric(const Args& a, int begin, int end);
+int RunAvx2(const Args& a, int begin, int end);
+
+}  // namespace bpm::pair_pass
