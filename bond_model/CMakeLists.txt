@@ -12,12 +12,11 @@ target_link_libraries(bpm_bond_model PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
 bpmcal_target_defaults(bpm_bond_model)
 # errno is never read after a math call: sqrt inlines to one instruction (results unchanged).
 target_compile_options(bpm_bond_model PRIVATE -fno-math-errno)
-# The vectorised bond and pair passes (src/bond_pass.h, src/pair_pass.h): their builds must not
-# contract a * b + c into an FMA (bitwise the scalar laws); the AVX2 ones are picked at run time
-# on CPUs that have AVX2. The mirror structs alias the engine's (layouts checked at compile
+# The vectorised bond and pair passes (src/bond_pass.h, src/pair_pass.h): built with AVX2 and run
+# on CPUs that have it (the scalar laws elsewhere), they must not contract a * b + c into an FMA
+# (bitwise the scalar laws). The mirror structs alias the engine's (layouts checked at compile
 # time): no strict-aliasing assumptions in those files.
-set_source_files_properties(src/bond_pass_generic.cc src/bond_pass_avx2.cc
-  src/pair_pass_generic.cc src/pair_pass_avx2.cc PROPERTIES
+set_source_files_properties(src/bond_pass_avx2.cc src/pair_pass_avx2.cc PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-strict-aliasing")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_property(SOURCE src/bond_pass_avx2.cc src/pair_pass_avx2.cc APPEND PROPERTY

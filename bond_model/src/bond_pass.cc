@@ -4,6 +4,7 @@
 
 #include <cstddef>
 
+#include "bond_law_inline.h"
 #include "bond_model/bond_law.h"
 #include "bond_model/vec.h"
 #include "cpu_features.h"
@@ -42,11 +43,48 @@ static_assert(offsetof(RawOutput, failure) == offsetof(BondOutput, failure));
 static_assert(sizeof(BondFailure) == 1 && static_cast<int>(BondFailure::kTensionBending) == 1 &&
               static_cast<int>(BondFailure::kShearTwist) == 2);
 
+void RunScalar(const Args& a, int begin, int end) {
+  BondParameters p;
+  p.normal_stiffness_per_area = a.normal_stiffness_per_area;
+  p.shear_stiffness_per_area = a.shear_stiffness_per_area;
+  p.critical_normal_stress = a.critical_normal_stress;
+  p.critical_shear_stress = a.critical_shear_stress;
+  p.breakable = a.breakable;
+  BondState* bonds = reinterpret_cast<BondState*>(a.bonds);
+  BondSection* sec = reinterpret_cast<BondSection*>(a.sections);
+  const Vec3 *x = reinterpret_cast<const Vec3*>(a.x), *v = reinterpret_cast<const Vec3*>(a.v),
+             *w = reinterpret_cast<const Vec3*>(a.w);
+  Vec3 *f = reinterpret_cast<Vec3*>(a.force_on_j), *ti = reinterpret_cast<Vec3*>(a.torque_on_i),
+       *tj = reinterpret_cast<Vec3*>(a.torque_on_j);
+  BondOutput* failed = reinterpret_cast<BondOutput*>(a.failed);
+  for (int b = begin; b < end; ++b) {
+    BondState& s = bonds[b];
+    if (s.broken || !a.active[s.i] || !a.active[s.j]) {
+      f[b].setZero();
+      ti[b].setZero();
+      tj[b].setZero();
+      continue;
+    }
+    // The section of the bond's disk, computed again only when its radius changed.
+    if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
+    BondOutput out;
+    UpdateBondInline(p, sec[b], x[s.i], x[s.j], v[s.i], v[s.j], w[s.i], w[s.j], a.radius[s.i],
+                     a.radius[s.j], a.dt, &s, /*stress=*/false, &out);
+    f[b] = out.force_on_j;
+    ti[b] = out.torque_on_i;
+    tj[b] = out.torque_on_j;
+    if (out.failure != BondFailure::kNone) {
+      a.broke[b] = 1;
+      failed[b] = out;
+    }
+  }
+}
+
 void Run(const Args& a, int begin, int end) {
-  if (CpuHasAvx2()) {
+  if (UseAvx2Passes()) {
     RunAvx2(a, begin, end);
   } else {
-    RunGeneric(a, begin, end);
+    RunScalar(a, begin, end);
   }
 }
 

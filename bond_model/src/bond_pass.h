@@ -1,9 +1,10 @@
 // The engine's bond pass, vectorised: UpdateBondInline (bond_law_inline.h) on four bonds at a
 // time, lane by lane the same operations in the same order, so that every bond's result is bitwise
 // the scalar one (IEEE 754 +, -, *, / and sqrt are correctly rounded in every lane; no FMA
-// contraction; sin and cos come from the same libm calls). Two builds of one kernel
-// (bond_pass_kernel.inc): bond_pass_generic.cc at the project's baseline ISA and
-// bond_pass_avx2.cc with -mavx2, picked at run time (Run). Private to bond_model/src.
+// contraction; sin and cos come from the same libm calls). The kernel (bond_pass_kernel.inc) is
+// built with -mavx2 (bond_pass_avx2.cc) and run where the CPU has AVX2; elsewhere Run applies the
+// scalar law bond by bond (RunScalar), since the kernel at the baseline SSE2 ISA was slower than
+// the scalar law (0.85x, bench/bench_kernels). Private to bond_model/src.
 //
 // The kernel's files include no Eigen: an inline function compiled with -mavx2 in one file and
 // without it in another would be one symbol to the linker, and the AVX copy could be called on a
@@ -66,10 +67,11 @@ struct Args {
   RawOutput* failed;
 };
 
-// Bonds [begin, end), on the best kernel this CPU runs.
+// Bonds [begin, end): RunAvx2 where UseAvx2Passes() (cpu_features.h), RunScalar elsewhere.
 void Run(const Args& a, int begin, int end);
-// The two builds, for the tests; RunAvx2 only where CpuHasAvx2() (cpu_features.h).
-void RunGeneric(const Args& a, int begin, int end);
+// The scalar law (UpdateBondInline) bond by bond, and the kernel; for Run, the tests and
+// bench/bench_kernels. RunAvx2 only where CpuHasAvx2() (on other architectures it is RunScalar).
+void RunScalar(const Args& a, int begin, int end);
 void RunAvx2(const Args& a, int begin, int end);
 
 }  // namespace bpm::bond_pass

@@ -2,9 +2,10 @@
 // Hertz-Mindlin law of ComputeContactInline (contact_law_inline.h) as the scalar pair pass in
 // simulation_forces.cc applied it, on four contacts at a time, lane by lane the same operations in
 // the same order: every pair's history and loads are bitwise the scalar ones. Pairs not in
-// contact are sorted out first, so the lanes carry contacts only. Two builds of one kernel
-// (pair_pass_kernel.inc): pair_pass_generic.cc and pair_pass_avx2.cc (-mavx2), picked at run time
-// (Run). No Eigen in the kernel's files (bond_pass.h says why): the engine's data are seen
+// contact are sorted out first, so the lanes carry contacts only. The kernel
+// (pair_pass_kernel.inc) is built with -mavx2 (pair_pass_avx2.cc) and run where the CPU has AVX2;
+// elsewhere Run applies the scalar law pair by pair (RunScalar: the kernel at the baseline SSE2
+// ISA was slower, 0.87x, bench/bench_kernels). No Eigen in the kernel's files (bond_pass.h says why): the engine's data are seen
 // through the mirror structs below, whose layout pair_pass.cc and the engine check. Private to
 // bond_model/src.
 #pragma once
@@ -51,10 +52,12 @@ struct Args {
   void* context;
 };
 
-// Pairs [begin, end), on the best kernel this CPU runs; returns how many are in contact.
+// Pairs [begin, end): RunAvx2 where UseAvx2Passes() (cpu_features.h), RunScalar elsewhere;
+// returns how many are in contact.
 int Run(const Args& a, int begin, int end);
-// The two builds, for the tests; RunAvx2 only where CpuHasAvx2() (cpu_features.h).
-int RunGeneric(const Args& a, int begin, int end);
+// The scalar law (ComputeContactInline) pair by pair, and the kernel; for Run, the tests and
+// bench/bench_kernels. RunAvx2 only where CpuHasAvx2() (on other architectures it is RunScalar).
+int RunScalar(const Args& a, int begin, int end);
 int RunAvx2(const Args& a, int begin, int end);
 
 }  // namespace bpm::pair_pass

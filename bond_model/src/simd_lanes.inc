@@ -23,7 +23,7 @@ struct v3 {
 #if defined(__AVX__)
   return (vd)_mm256_sqrt_pd((__m256d)a);
 #else
-  vd r;
+  vd r;  // lane by lane, for a build without AVX (the kernels are built with -mavx2 today)
   for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
   return r;
 #endif

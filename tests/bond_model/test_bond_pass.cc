@@ -194,7 +194,7 @@ void ExpectSame(const Result& want, const Result& got) {
 }
 
 std::vector<std::pair<std::string, Kernel>> Kernels() {
-  std::vector<std::pair<std::string, Kernel>> k = {{"generic", &bond_pass::RunGeneric},
+  std::vector<std::pair<std::string, Kernel>> k = {{"scalar (CPUs without AVX2)", &bond_pass::RunScalar},
                                                    {"dispatched", &bond_pass::Run}};
   if (CpuHasAvx2()) k.push_back({"avx2", &bond_pass::RunAvx2});
   return k;

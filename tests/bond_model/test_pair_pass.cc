@@ -217,7 +217,7 @@ void ExpectSame(const Result& want, const Result& got) {
 }
 
 std::vector<std::pair<std::string, Kernel>> Kernels() {
-  std::vector<std::pair<std::string, Kernel>> k = {{"generic", &pair_pass::RunGeneric},
+  std::vector<std::pair<std::string, Kernel>> k = {{"scalar (CPUs without AVX2)", &pair_pass::RunScalar},
                                                    {"dispatched", &pair_pass::Run}};
   if (CpuHasAvx2()) k.push_back({"avx2", &pair_pass::RunAvx2});
   return k;
