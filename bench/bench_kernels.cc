@@ -20,6 +20,7 @@
 #include "../bond_model/src/bond_pass.h"
 #include "../bond_model/src/cpu_features.h"
 #include "../bond_model/src/pair_pass.h"
+#include "../bond_model/src/pass_args.h"
 #include "bond_model/bond_law.h"
 #include "bond_model/contact_law.h"
 #include "bond_model/paper_defaults.h"
@@ -130,25 +131,9 @@ int main(int argc, char** argv) {
   };
   auto vector_bonds = [&](void (*kernel)(const bond_pass::Args&, int, int)) {
     return [&, kernel] {
-      bond_pass::Args a;
-      a.normal_stiffness_per_area = bp.normal_stiffness_per_area;
-      a.shear_stiffness_per_area = bp.shear_stiffness_per_area;
-      a.critical_normal_stress = bp.critical_normal_stress;
-      a.critical_shear_stress = bp.critical_shear_stress;
-      a.breakable = bp.breakable;
-      a.dt = dt;
-      a.bonds = reinterpret_cast<bond_pass::RawBond*>(bond_run.bonds.data());
-      a.sections = reinterpret_cast<bond_pass::RawSection*>(bond_run.sec.data());
-      a.x = d.x.data()->data();
-      a.v = d.v.data()->data();
-      a.w = d.w.data()->data();
-      a.radius = d.radius.data();
-      a.active = d.active.data();
-      a.force_on_j = bond_run.f.data()->data();
-      a.torque_on_i = bond_run.ti.data()->data();
-      a.torque_on_j = bond_run.tj.data()->data();
-      a.broke = bond_run.broke.data();
-      a.failed = reinterpret_cast<bond_pass::RawOutput*>(bond_run.failed.data());
+      const bond_pass::Args a = BondPassArgs(
+          bp, dt, bond_run.bonds, bond_run.sec, {d.x, d.v, d.w, d.radius, d.active, d.material},
+          {bond_run.f, bond_run.ti, bond_run.tj, bond_run.broke, bond_run.failed});
       for (int k = 0; k < passes; ++k) kernel(a, 0, nb);
     };
   };
@@ -167,28 +152,11 @@ int main(int argc, char** argv) {
     pair_run.touch.assign(np, 0);
     pair_run.out.assign(3 * static_cast<std::size_t>(np), Vec3::Zero());
   };
-  const PairCoefficients& c = d.materials.pair(0, 0);
   auto vector_pairs = [&](int (*kernel)(const pair_pass::Args&, int, int)) {
     return [&, kernel] {
-      pair_pass::Args a;
-      a.pair_i = d.pair_i.data();
-      a.pair_j = d.pair_j.data();
-      a.r_star = d.rstar.data();
-      a.m_star = d.mstar.data();
-      a.history = reinterpret_cast<pair_pass::RawHistory*>(pair_run.hist.data());
-      a.touch = pair_run.touch.data();
-      a.out = reinterpret_cast<pair_pass::RawPairOut*>(pair_run.out.data());
-      a.x = d.x.data()->data();
-      a.v = d.v.data()->data();
-      a.w = d.w.data()->data();
-      a.radius = d.radius.data();
-      a.active = d.active.data();
-      a.material = d.material.data();
-      a.coefficients = reinterpret_cast<const pair_pass::RawCoefficients*>(&c);
-      a.materials = 1;
-      a.clip_zero = false;
-      a.dt = dt;
-      a.max_overlap_fraction = 0.5;
+      pair_pass::Args a = PairPassArgs(
+          {d.pair_i, d.pair_j, d.rstar, d.mstar, pair_run.hist, pair_run.touch, pair_run.out.data()},
+          {d.x, d.v, d.w, d.radius, d.active, d.material}, d.materials, ContactOptions{}, dt, 0.5);
       a.check_overlap = [](void*, int, int, double) {};
       a.context = nullptr;
       for (int k = 0; k < passes; ++k) pair_run.contacts = kernel(a, 0, np);

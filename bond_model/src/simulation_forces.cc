@@ -13,6 +13,7 @@
 #include "bond_model/triangle_geometry.h"
 #include "bond_pass.h"
 #include "pair_pass.h"
+#include "pass_args.h"
 #include "contact_law_inline.h"
 
 namespace bpm {
@@ -133,25 +134,12 @@ void Simulation::ComputePairForces(double dt) {
 #pragma GCC diagnostic pop
   const int np = static_cast<int>(pair_i_.size());
   if (np == 0) return;
-  pair_pass::Args a;
-  a.pair_i = pair_i_.data();
-  a.pair_j = pair_j_.data();
-  a.r_star = pair_rstar_.data();  // radius_i radius_j / rsum, from the list build
-  a.m_star = pair_mstar_.data();  // 1 / (inv_mass_i + inv_mass_j)
-  a.history = reinterpret_cast<pair_pass::RawHistory*>(pair_hist_.data());
-  a.touch = pair_touch_.data();
-  a.out = reinterpret_cast<pair_pass::RawPairOut*>(pair_out_.data());
-  a.x = p_.x.data()->data();
-  a.v = p_.v.data()->data();
-  a.w = p_.w.data()->data();
-  a.radius = p_.radius.data();
-  a.active = p_.active.data();
-  a.material = p_.material.data();
-  a.coefficients = reinterpret_cast<const pair_pass::RawCoefficients*>(&materials_.pair(0, 0));
-  a.materials = materials_.size();
-  a.clip_zero = options_.contact.clip == NormalForceClip::kZero;
-  a.dt = dt;
-  a.max_overlap_fraction = options_.max_overlap_fraction;
+  // pair_rstar_: radius_i radius_j / rsum, pair_mstar_: 1 / (inv_mass_i + inv_mass_j), both
+  // from the list build.
+  pair_pass::Args a = PairPassArgs(
+      {pair_i_, pair_j_, pair_rstar_, pair_mstar_, pair_hist_, pair_touch_, &pair_out_.data()->f},
+      {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material}, materials_, options_.contact, dt,
+      options_.max_overlap_fraction);
   a.check_overlap = [](void* sim, int i, int j, double overlap) {
     static_cast<const Simulation*>(sim)->CheckOverlap(i, j, overlap);
   };
@@ -169,26 +157,10 @@ void Simulation::ComputePairForces(double dt) {
 void Simulation::ComputeBondForces(double dt) {
   // The vectorised pass (bond_pass.h): bitwise UpdateBondInline on every bond, four at a time.
   const int nb = static_cast<int>(bonds_.size());
-  const BondParameters& bp = options_.bonds;
-  bond_pass::Args a;
-  a.normal_stiffness_per_area = bp.normal_stiffness_per_area;
-  a.shear_stiffness_per_area = bp.shear_stiffness_per_area;
-  a.critical_normal_stress = bp.critical_normal_stress;
-  a.critical_shear_stress = bp.critical_shear_stress;
-  a.breakable = bp.breakable;
-  a.dt = dt;
-  a.bonds = reinterpret_cast<bond_pass::RawBond*>(bonds_.data());
-  a.sections = reinterpret_cast<bond_pass::RawSection*>(bond_sec_.data());
-  a.x = p_.x.data()->data();
-  a.v = p_.v.data()->data();
-  a.w = p_.w.data()->data();
-  a.radius = p_.radius.data();
-  a.active = p_.active.data();
-  a.force_on_j = bond_f_.data()->data();
-  a.torque_on_i = bond_ti_.data()->data();
-  a.torque_on_j = bond_tj_.data()->data();
-  a.broke = bond_broke_.data();
-  a.failed = reinterpret_cast<bond_pass::RawOutput*>(bond_failed_.data());
+  const bond_pass::Args a =
+      BondPassArgs(options_.bonds, dt, bonds_, bond_sec_,
+                   {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material},
+                   {bond_f_, bond_ti_, bond_tj_, bond_broke_, bond_failed_});
   constexpr int kChunk = 64;  // bonds per work item (a multiple of the kernel's 4 lanes)
   const int nchunks = (nb + kChunk - 1) / kChunk;
 #pragma omp for schedule(static) nowait

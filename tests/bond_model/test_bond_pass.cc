@@ -15,6 +15,7 @@
 #include "../../bond_model/src/bond_law_inline.h"
 #include "../../bond_model/src/bond_pass.h"
 #include "../../bond_model/src/cpu_features.h"
+#include "../../bond_model/src/pass_args.h"
 #include "bond_model/bond_law.h"
 #include "bond_model/vec.h"
 
@@ -25,6 +26,7 @@ struct Scene {
   std::vector<Vec3> x, v, w;
   std::vector<double> radius;
   std::vector<std::uint8_t> active;
+  std::vector<int> material;
   std::vector<BondState> bonds;
 };
 
@@ -63,6 +65,7 @@ Scene MakeScene(int nbonds, unsigned seed) {
       s.v.push_back(Vec3(u(g), u(g), u(g)) * 0.05);
       s.w.push_back(kind == 2 ? Vec3(Vec3::Zero()) : Vec3(Vec3(u(g), u(g), u(g)) * 50.0));  // 2: no spin
       s.active.push_back(kind == 3 && k == 1 ? 0 : 1);                           // 3: inactive
+      s.material.push_back(0);
     }
     BondState st;
     st.i = i;
@@ -136,25 +139,9 @@ using Kernel = void (*)(const bond_pass::Args&, int, int);
 Result Vectorised(Kernel kernel, const Scene& s, const BondParameters& p, double dt, int begin,
                   int end) {
   Result r = Fresh(s);
-  bond_pass::Args a;
-  a.normal_stiffness_per_area = p.normal_stiffness_per_area;
-  a.shear_stiffness_per_area = p.shear_stiffness_per_area;
-  a.critical_normal_stress = p.critical_normal_stress;
-  a.critical_shear_stress = p.critical_shear_stress;
-  a.breakable = p.breakable;
-  a.dt = dt;
-  a.bonds = reinterpret_cast<bond_pass::RawBond*>(r.bonds.data());
-  a.sections = reinterpret_cast<bond_pass::RawSection*>(r.sections.data());
-  a.x = s.x.data()->data();
-  a.v = s.v.data()->data();
-  a.w = s.w.data()->data();
-  a.radius = s.radius.data();
-  a.active = s.active.data();
-  a.force_on_j = r.f.data()->data();
-  a.torque_on_i = r.ti.data()->data();
-  a.torque_on_j = r.tj.data()->data();
-  a.broke = r.broke.data();
-  a.failed = reinterpret_cast<bond_pass::RawOutput*>(r.failed.data());
+  const bond_pass::Args a = BondPassArgs(p, dt, r.bonds, r.sections,
+                                         {s.x, s.v, s.w, s.radius, s.active, s.material},
+                                         {r.f, r.ti, r.tj, r.broke, r.failed});
   kernel(a, begin, end);
   return r;
 }

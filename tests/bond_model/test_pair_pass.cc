@@ -18,6 +18,7 @@
 #include "../../bond_model/src/contact_law_inline.h"
 #include "../../bond_model/src/cpu_features.h"
 #include "../../bond_model/src/pair_pass.h"
+#include "../../bond_model/src/pass_args.h"
 #include "bond_model/contact_law.h"
 #include "bond_model/material.h"
 #include "bond_model/vec.h"
@@ -167,25 +168,9 @@ using Kernel = int (*)(const pair_pass::Args&, int, int);
 Result Vectorised(Kernel kernel, const Scene& s, const ContactOptions& options, double dt,
                   int begin, int end) {
   Result r = Fresh(s);
-  pair_pass::Args a;
-  a.pair_i = s.pair_i.data();
-  a.pair_j = s.pair_j.data();
-  a.r_star = s.rstar.data();
-  a.m_star = s.mstar.data();
-  a.history = reinterpret_cast<pair_pass::RawHistory*>(r.history.data());
-  a.touch = r.touch.data();
-  a.out = reinterpret_cast<pair_pass::RawPairOut*>(r.out.data());
-  a.x = s.x.data()->data();
-  a.v = s.v.data()->data();
-  a.w = s.w.data()->data();
-  a.radius = s.radius.data();
-  a.active = s.active.data();
-  a.material = s.material.data();
-  a.coefficients = reinterpret_cast<const pair_pass::RawCoefficients*>(&s.materials.pair(0, 0));
-  a.materials = s.materials.size();
-  a.clip_zero = options.clip == NormalForceClip::kZero;
-  a.dt = dt;
-  a.max_overlap_fraction = kMaxOverlap;
+  pair_pass::Args a = PairPassArgs(
+      {s.pair_i, s.pair_j, s.rstar, s.mstar, r.history, r.touch, &r.out.data()->f},
+      {s.x, s.v, s.w, s.radius, s.active, s.material}, s.materials, options, dt, kMaxOverlap);
   a.check_overlap = [](void* context, int i, int j, double) {
     static_cast<Result*>(context)->checked.insert({i, j});
   };

@@ -1,0 +1,57 @@
+#include "pass_args.h"
+
+namespace bpm {
+
+bond_pass::Args BondPassArgs(const BondParameters& p, double dt, std::vector<BondState>& bonds,
+                             std::vector<BondSection>& sections, const SphereArrays& spheres,
+                             const BondPassOutputs& out) {
+  bond_pass::Args a;
+  a.normal_stiffness_per_area = p.normal_stiffness_per_area;
+  a.shear_stiffness_per_area = p.shear_stiffness_per_area;
+  a.critical_normal_stress = p.critical_normal_stress;
+  a.critical_shear_stress = p.critical_shear_stress;
+  a.breakable = p.breakable;
+  a.dt = dt;
+  a.bonds = reinterpret_cast<bond_pass::RawBond*>(bonds.data());
+  a.sections = reinterpret_cast<bond_pass::RawSection*>(sections.data());
+  a.x = spheres.x.data()->data();
+  a.v = spheres.v.data()->data();
+  a.w = spheres.w.data()->data();
+  a.radius = spheres.radius.data();
+  a.active = spheres.active.data();
+  a.force_on_j = out.force_on_j.data()->data();
+  a.torque_on_i = out.torque_on_i.data()->data();
+  a.torque_on_j = out.torque_on_j.data()->data();
+  a.broke = out.broke.data();
+  a.failed = reinterpret_cast<bond_pass::RawOutput*>(out.failed.data());
+  return a;
+}
+
+pair_pass::Args PairPassArgs(const PairListArrays& pairs, const SphereArrays& spheres,
+                             const MaterialTable& materials, const ContactOptions& options,
+                             double dt, double max_overlap_fraction) {
+  pair_pass::Args a;
+  a.pair_i = pairs.pair_i.data();
+  a.pair_j = pairs.pair_j.data();
+  a.r_star = pairs.r_star.data();
+  a.m_star = pairs.m_star.data();
+  a.history = reinterpret_cast<pair_pass::RawHistory*>(pairs.history.data());
+  a.touch = pairs.touch.data();
+  a.out = reinterpret_cast<pair_pass::RawPairOut*>(pairs.out);
+  a.x = spheres.x.data()->data();
+  a.v = spheres.v.data()->data();
+  a.w = spheres.w.data()->data();
+  a.radius = spheres.radius.data();
+  a.active = spheres.active.data();
+  a.material = spheres.material.data();
+  a.coefficients = reinterpret_cast<const pair_pass::RawCoefficients*>(&materials.pair(0, 0));
+  a.materials = materials.size();
+  a.clip_zero = options.clip == NormalForceClip::kZero;
+  a.dt = dt;
+  a.max_overlap_fraction = max_overlap_fraction;
+  a.check_overlap = nullptr;
+  a.context = nullptr;
+  return a;
+}
+
+}  // namespace bpm
