@@ -1,6 +1,15 @@
 #include "pass_args.h"
 
 namespace bpm {
+namespace {
+
+// A Vec3 array as 3 doubles each; no member call, so an empty array gives a null pointer.
+const double* Doubles(const std::vector<Vec3>& v) {
+  return reinterpret_cast<const double*>(v.data());
+}
+double* Doubles(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data()); }
+
+}  // namespace
 
 bond_pass::Args BondPassArgs(const BondParameters& p, double dt, std::vector<BondState>& bonds,
                              std::vector<BondSection>& sections, const SphereArrays& spheres,
@@ -14,14 +23,14 @@ bond_pass::Args BondPassArgs(const BondParameters& p, double dt, std::vector<Bon
   a.dt = dt;
   a.bonds = reinterpret_cast<bond_pass::RawBond*>(bonds.data());
   a.sections = reinterpret_cast<bond_pass::RawSection*>(sections.data());
-  a.x = spheres.x.data()->data();
-  a.v = spheres.v.data()->data();
-  a.w = spheres.w.data()->data();
+  a.x = Doubles(spheres.x);
+  a.v = Doubles(spheres.v);
+  a.w = Doubles(spheres.w);
   a.radius = spheres.radius.data();
   a.active = spheres.active.data();
-  a.force_on_j = out.force_on_j.data()->data();
-  a.torque_on_i = out.torque_on_i.data()->data();
-  a.torque_on_j = out.torque_on_j.data()->data();
+  a.force_on_j = Doubles(out.force_on_j);
+  a.torque_on_i = Doubles(out.torque_on_i);
+  a.torque_on_j = Doubles(out.torque_on_j);
   a.broke = out.broke.data();
   a.failed = reinterpret_cast<bond_pass::RawOutput*>(out.failed.data());
   return a;
@@ -38,9 +47,9 @@ pair_pass::Args PairPassArgs(const PairListArrays& pairs, const SphereArrays& sp
   a.history = reinterpret_cast<pair_pass::RawHistory*>(pairs.history.data());
   a.touch = pairs.touch.data();
   a.out = reinterpret_cast<pair_pass::RawPairOut*>(pairs.out);
-  a.x = spheres.x.data()->data();
-  a.v = spheres.v.data()->data();
-  a.w = spheres.w.data()->data();
+  a.x = Doubles(spheres.x);
+  a.v = Doubles(spheres.v);
+  a.w = Doubles(spheres.w);
   a.radius = spheres.radius.data();
   a.active = spheres.active.data();
   a.material = spheres.material.data();

@@ -157,6 +157,7 @@ void Simulation::ComputePairForces(double dt) {
 void Simulation::ComputeBondForces(double dt) {
   // The vectorised pass (bond_pass.h): bitwise UpdateBondInline on every bond, four at a time.
   const int nb = static_cast<int>(bonds_.size());
+  if (nb == 0) return;
   const bond_pass::Args a =
       BondPassArgs(options_.bonds, dt, bonds_, bond_sec_,
                    {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material},
