@@ -12,9 +12,7 @@
 
 #include "bond_pass.h"
 
-#if defined(__AVX__)
 #include <immintrin.h>
-#endif
 
 #pragma GCC diagnostic ignored "-Wpsabi"  // no vector crosses a function boundary: all inline
 

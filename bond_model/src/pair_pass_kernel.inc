@@ -9,9 +9,7 @@
 
 #include "pair_pass.h"
 
-#if defined(__AVX__)
 #include <immintrin.h>
-#endif
 
 #pragma GCC diagnostic ignored "-Wpsabi"  // no vector crosses a function boundary: all inline
 

@@ -2,8 +2,8 @@
 // pair_pass_kernel.inc): GCC vector extensions, each operator lane by lane the IEEE operation
 // of the scalar code, Eigen's order of evaluation spelled out (dot = (x x' + y y') + z z', cross
 // as Eigen's MatrixBase::cross, v * s per component). Included inside an anonymous namespace of
-// a kernel file (each build its own copy: no symbol shared between the ISAs), after <cmath>
-// and, under __AVX__, <immintrin.h>; no Eigen (bond_pass.h says why).
+// a kernel file built with -mavx2 (its own copy: no symbol shared with other files), after
+// <cmath> and <immintrin.h>; no Eigen (bond_pass.h says why).
 
 constexpr int kLanes = 4;
 typedef double vd __attribute__((vector_size(32)));
@@ -19,15 +19,7 @@ struct v3 {
 [[gnu::always_inline]] inline v3 Sel(vm m, const v3& a, const v3& b) {
   return {Sel(m, a.x, b.x), Sel(m, a.y, b.y), Sel(m, a.z, b.z)};
 }
-[[gnu::always_inline]] inline vd Sqrt(vd a) {
-#if defined(__AVX__)
-  return (vd)_mm256_sqrt_pd((__m256d)a);
-#else
-  vd r;  // lane by lane, for a build without AVX (the kernels are built with -mavx2 today)
-  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
-  return r;
-#endif
-}
+[[gnu::always_inline]] inline vd Sqrt(vd a) { return (vd)_mm256_sqrt_pd((__m256d)a); }
 [[gnu::always_inline]] inline vd Abs(vd a) {  // std::abs: the sign bit cleared
   const long long mask = 0x7fffffffffffffffLL;
   return (vd)((vm)a & (vm){mask, mask, mask, mask});
