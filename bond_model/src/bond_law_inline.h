@@ -6,9 +6,24 @@
 #include <cmath>
 
 #include "bond_model/bond_law.h"
+#include "spin_sincos.h"
 
 namespace bpm {
 namespace bond_detail {
+
+// sin and cos of the bond's turn in one step (spin_sincos.h: the series below 2^-10 rad, libm
+// above; bond_pass_kernel.inc spells out the same operations on four lanes).
+inline void SpinSinCos(double x, double* s, double* c) {
+  using namespace spin_sincos;
+  if (std::abs(x) < kSmallSpin) {
+    const double x2 = x * x;
+    *s = x + (x * x2) * (kSin3 + x2 * kSin5);
+    *c = 1.0 + x2 * (kCos2 + x2 * kCos4);
+  } else {
+    *s = std::sin(x);
+    *c = std::cos(x);
+  }
+}
 
 // One Rodrigues rotation v -> v c + axis x v s + axis (axis . v)(1 - c), set up once and applied
 // to several vectors (the bond's shear force and bending moment turn together).
@@ -22,8 +37,7 @@ struct Rodrigues {
     if (angle == 0.0) return r;
     r.identity = false;
     r.axis = n;
-    r.c = std::cos(angle);
-    r.s = std::sin(angle);
+    SpinSinCos(angle, &r.s, &r.c);
     return r;
   }
   static Rodrigues FromTo(const Vec3& a, const Vec3& b) {

@@ -1,10 +1,11 @@
 // The engine's bond pass, vectorised: UpdateBondInline (bond_law_inline.h) on four bonds at a
 // time, lane by lane the same operations in the same order, so that every bond's result is bitwise
 // the scalar one (IEEE 754 +, -, *, / and sqrt are correctly rounded in every lane; no FMA
-// contraction; sin and cos come from the same libm calls). The kernel (bond_pass_kernel.inc) is
-// built with -mavx2 (bond_pass_avx2.cc) and run where the CPU has AVX2; elsewhere Run applies the
-// scalar law bond by bond (RunScalar), since the kernel at the baseline SSE2 ISA was slower than
-// the scalar law (0.85x, bench/bench_kernels). Private to bond_model/src.
+// contraction; sin and cos of the spin from the same series or the same libm calls,
+// spin_sincos.h). The kernel (bond_pass_kernel.inc) is built with -mavx2 (bond_pass_avx2.cc)
+// and run where the CPU has AVX2; elsewhere Run applies the scalar law bond by bond (RunScalar),
+// since the kernel at the baseline SSE2 ISA was slower than the scalar law (0.85x,
+// bench/bench_kernels). Private to bond_model/src.
 //
 // The kernel's files include no Eigen: an inline function compiled with -mavx2 in one file and
 // without it in another would be one symbol to the linker, and the AVX copy could be called on a

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "bond_pass.h"
+#include "spin_sincos.h"
 
 #include <immintrin.h>
 
@@ -87,11 +88,17 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     const vd tilt_c = Dot(axis_old, n);
     const v3 tilt_axis = k / tilt_s;
     const vm turn_id = spin == 0.0;
-    vd turn_c, turn_s;
-    for (int l = 0; l < kLanes; ++l) {
-      turn_c[l] = std::cos(spin[l]);
-      turn_s[l] = std::sin(spin[l]);
-    }
+    // SpinSinCos (bond_law_inline.h): the series on every lane, libm where |spin| >= 2^-10.
+    const vd spin2 = spin * spin;
+    vd turn_s = spin + (spin * spin2) * (spin_sincos::kSin3 + spin2 * spin_sincos::kSin5);
+    vd turn_c = 1.0 + spin2 * (spin_sincos::kCos2 + spin2 * spin_sincos::kCos4);
+    const vm small = Abs(spin) < spin_sincos::kSmallSpin;  // all ones where small (NaN: not)
+    if (!(small[0] & small[1] & small[2] & small[3]))
+      for (int l = 0; l < kLanes; ++l)
+        if (!small[l]) {
+          turn_c[l] = std::cos(spin[l]);
+          turn_s[l] = std::sin(spin[l]);
+        }
     v3 sf = {BPM_LANES(shear_force[0]), BPM_LANES(shear_force[1]), BPM_LANES(shear_force[2])};
     v3 bm = {BPM_LANES(bending_moment[0]), BPM_LANES(bending_moment[1]),
              BPM_LANES(bending_moment[2])};

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -15,6 +16,7 @@
 #include "../../bond_model/src/bond_pass.h"
 #include "../../bond_model/src/cpu_features.h"
 #include "../../bond_model/src/pass_args.h"
+#include "../../bond_model/src/spin_sincos.h"
 #include "bond_model/bond_law.h"
 #include "bond_model/vec.h"
 
@@ -62,7 +64,10 @@ Scene MakeScene(int nbonds, unsigned seed) {
     s.radius.push_back(rj);
     for (int k = 0; k < 2; ++k) {
       s.v.push_back(Vec3(u(g), u(g), u(g)) * 0.05);
-      s.w.push_back(kind == 2 ? Vec3(Vec3::Zero()) : Vec3(Vec3(u(g), u(g), u(g)) * 50.0));  // 2: no spin
+      // 2: no spin; 8: a fast one, whose turn in a step is past the series' range (libm's sin
+      // and cos on those lanes, spin_sincos.h)
+      const double w = kind == 2 ? 0.0 : kind == 8 ? 2000.0 : 50.0;
+      s.w.push_back(Vec3(u(g), u(g), u(g)) * w);
       s.active.push_back(kind == 3 && k == 1 ? 0 : 1);                           // 3: inactive
       s.material.push_back(0);
     }
@@ -170,6 +175,14 @@ TEST(BondPassKernel, EveryBondBitwiseTheScalarLawOnEveryBuild) {
   for (bool breakable : {true, false}) {
     const BondParameters p = Params(breakable);
     const Result want = Scalar(s, p, 2e-6, 0, 1003);
+    // Both sides of the spin's series range, in lanes next to each other.
+    int fast = 0;
+    for (const BondState& b : s.bonds) {
+      const Vec3 n = (s.x[b.j] - s.x[b.i]).normalized();
+      fast += std::abs(0.5 * (s.w[b.i] + s.w[b.j]).dot(n) * 2e-6) >= spin_sincos::kSmallSpin;
+    }
+    EXPECT_GT(fast, 20);
+    EXPECT_LT(fast, 200);
     int broke = 0;
     for (auto f : want.broke) broke += f;
     if (breakable) {
