@@ -172,17 +172,17 @@ std::vector<std::pair<std::string, Kernel>> Kernels() {
 
 TEST(BondPassKernel, EveryBondBitwiseTheScalarLawOnEveryBuild) {
   const Scene s = MakeScene(1003, 42);  // not a multiple of the four lanes
+  // Both sides of the spin's series range, in lanes next to each other.
+  int fast = 0;
+  for (const BondState& b : s.bonds) {
+    const Vec3 n = (s.x[b.j] - s.x[b.i]).normalized();
+    fast += std::abs(0.5 * (s.w[b.i] + s.w[b.j]).dot(n) * 2e-6) >= spin_sincos::kSmallSpin;
+  }
+  EXPECT_GT(fast, 20);
+  EXPECT_LT(fast, 200);
   for (bool breakable : {true, false}) {
     const BondParameters p = Params(breakable);
     const Result want = Scalar(s, p, 2e-6, 0, 1003);
-    // Both sides of the spin's series range, in lanes next to each other.
-    int fast = 0;
-    for (const BondState& b : s.bonds) {
-      const Vec3 n = (s.x[b.j] - s.x[b.i]).normalized();
-      fast += std::abs(0.5 * (s.w[b.i] + s.w[b.j]).dot(n) * 2e-6) >= spin_sincos::kSmallSpin;
-    }
-    EXPECT_GT(fast, 20);
-    EXPECT_LT(fast, 200);
     int broke = 0;
     for (auto f : want.broke) broke += f;
     if (breakable) {
