@@ -115,8 +115,9 @@ int main(int argc, char** argv) {
   const BondParameters bp = paper::Table1Bonds();
   const double dt = 2e-6;
   const int nb = static_cast<int>(d.bonds.size()), np = static_cast<int>(d.pair_i.size());
-  std::printf("%zu spheres, %d bonds, %d pairs; %d passes, best of %d; AVX2 %s\n", d.x.size(), nb,
-              np, passes, repeats, CpuHasAvx2() ? "yes" : "no");
+  std::printf("%zu spheres, %d bonds, %d pairs; %d passes, best of %d; AVX2 %s, AVX-512 %s\n",
+              d.x.size(), nb, np, passes, repeats, CpuHasAvx2() ? "yes" : "no",
+              CpuHasAvx512() ? "yes" : "no");
 
   // Bonds.
   BondRun bond_run;
@@ -179,6 +180,9 @@ int main(int argc, char** argv) {
   if (CpuHasAvx2())
     variants.push_back(
         {"avx2", vector_bonds(&bond_pass::RunAvx2), vector_pairs(&pair_pass::RunAvx2)});
+  if (CpuHasAvx512())
+    variants.push_back(
+        {"avx512", vector_bonds(&bond_pass::RunAvx512), vector_pairs(&pair_pass::RunAvx512)});
   double bond0 = 0, pair0 = 0;
   std::vector<char> bond_ref, pair_ref;
   for (const Variant& v : variants) {

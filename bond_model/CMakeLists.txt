@@ -16,11 +16,15 @@ target_compile_options(bpm_bond_model PRIVATE -fno-math-errno)
 # on CPUs that have it (the scalar laws elsewhere), they must not contract a * b + c into an FMA
 # (bitwise the scalar laws). The mirror structs alias the engine's (layouts checked at compile
 # time): no strict-aliasing assumptions in those files.
-set_source_files_properties(src/bond_pass_avx2.cc src/pair_pass_avx2.cc PROPERTIES
+# The eight-lane copies (src/*_avx512.cc) are the same kernels built with AVX-512 F and DQ.
+set_source_files_properties(src/bond_pass_avx2.cc src/pair_pass_avx2.cc
+  src/bond_pass_avx512.cc src/pair_pass_avx512.cc PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-strict-aliasing")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_property(SOURCE src/bond_pass_avx2.cc src/pair_pass_avx2.cc APPEND PROPERTY
     COMPILE_OPTIONS -mavx2)
+  set_property(SOURCE src/bond_pass_avx512.cc src/pair_pass_avx512.cc APPEND PROPERTY
+    COMPILE_OPTIONS -mavx512f -mavx512dq)
 endif()
 if(BPMCAL_NATIVE)
   # Eigen's alignment as in the other (SSE2) targets, so that types shared with them keep one ABI.

@@ -81,10 +81,10 @@ void RunScalar(const Args& a, int begin, int end) {
 }
 
 void Run(const Args& a, int begin, int end) {
-  if (UseAvx2Passes()) {
-    RunAvx2(a, begin, end);
-  } else {
-    RunScalar(a, begin, end);
+  switch (UsedPassLevel()) {
+    case PassLevel::kAvx512: RunAvx512(a, begin, end); break;
+    case PassLevel::kAvx2: RunAvx2(a, begin, end); break;
+    default: RunScalar(a, begin, end);
   }
 }
 

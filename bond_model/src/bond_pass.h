@@ -68,11 +68,14 @@ struct Args {
   RawOutput* failed;
 };
 
-// Bonds [begin, end): RunAvx2 where UseAvx2Passes() (cpu_features.h), RunScalar elsewhere.
+// Bonds [begin, end): the kernels of UsedPassLevel() (cpu_features.h): RunAvx512, RunAvx2 or
+// RunScalar.
 void Run(const Args& a, int begin, int end);
 // The scalar law (UpdateBondInline) bond by bond, and the kernel; for Run, the tests and
-// bench/bench_kernels. RunAvx2 only where CpuHasAvx2() (on other architectures it is RunScalar).
+// bench/bench_kernels. RunAvx2 only where CpuHasAvx2(), RunAvx512 (the same kernel on eight
+// lanes) only where CpuHasAvx512(); on other architectures both are RunScalar.
 void RunScalar(const Args& a, int begin, int end);
 void RunAvx2(const Args& a, int begin, int end);
+void RunAvx512(const Args& a, int begin, int end);
 
 }  // namespace bpm::bond_pass

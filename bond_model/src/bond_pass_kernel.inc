@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "bond_pass.h"
 #include "spin_sincos.h"
@@ -57,8 +58,8 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
         }
       continue;
     }
-#define BPM_LANES(expr) vd{bond[0]->expr, bond[1]->expr, bond[2]->expr, bond[3]->expr}
-#define BPM_SEC(field) vd{sec[0]->field, sec[1]->field, sec[2]->field, sec[3]->field}
+#define BPM_LANES(expr) Lanes([&](int l) { return bond[l]->expr; })
+#define BPM_SEC(field) Lanes([&](int l) { return sec[l]->field; })
     const v3 x_i = Gather3(a.x, ii), x_j = Gather3(a.x, jj);
     const v3 v_i = Gather3(a.v, ii), v_j = Gather3(a.v, jj);
     const v3 w_i = Gather3(a.w, ii), w_j = Gather3(a.w, jj);
@@ -93,7 +94,7 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     vd turn_s = spin + (spin * spin2) * (spin_sincos::kSin3 + spin2 * spin_sincos::kSin5);
     vd turn_c = 1.0 + spin2 * (spin_sincos::kCos2 + spin2 * spin_sincos::kCos4);
     const vm small = Abs(spin) < spin_sincos::kSmallSpin;  // all ones where small (NaN: not)
-    if (!(small[0] & small[1] & small[2] & small[3]))
+    if (!AllLanes(small))
       for (int l = 0; l < kLanes; ++l)
         if (!small[l]) {
           turn_c[l] = std::cos(spin[l]);

@@ -89,7 +89,11 @@ int RunScalar(const Args& a, int begin, int end) {
 }
 
 int Run(const Args& a, int begin, int end) {
-  return UseAvx2Passes() ? RunAvx2(a, begin, end) : RunScalar(a, begin, end);
+  switch (UsedPassLevel()) {
+    case PassLevel::kAvx512: return RunAvx512(a, begin, end);
+    case PassLevel::kAvx2: return RunAvx2(a, begin, end);
+    default: return RunScalar(a, begin, end);
+  }
 }
 
 }  // namespace bpm::pair_pass

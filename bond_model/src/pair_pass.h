@@ -52,12 +52,14 @@ struct Args {
   void* context;
 };
 
-// Pairs [begin, end): RunAvx2 where UseAvx2Passes() (cpu_features.h), RunScalar elsewhere;
-// returns how many are in contact.
+// Pairs [begin, end): the kernels of UsedPassLevel() (cpu_features.h): RunAvx512, RunAvx2 or
+// RunScalar; returns how many are in contact.
 int Run(const Args& a, int begin, int end);
 // The scalar law (ComputeContactInline) pair by pair, and the kernel; for Run, the tests and
-// bench/bench_kernels. RunAvx2 only where CpuHasAvx2() (on other architectures it is RunScalar).
+// bench/bench_kernels. RunAvx2 only where CpuHasAvx2(), RunAvx512 (the same kernel on eight
+// lanes) only where CpuHasAvx512(); on other architectures both are RunScalar.
 int RunScalar(const Args& a, int begin, int end);
 int RunAvx2(const Args& a, int begin, int end);
+int RunAvx512(const Args& a, int begin, int end);
 
 }  // namespace bpm::pair_pass

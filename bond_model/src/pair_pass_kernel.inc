@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "pair_pass.h"
 
@@ -87,7 +88,7 @@ int BPM_PAIR_PASS_FN(const Args& a, int begin, int end) {
         any_a = any_a || cf[l]->rolling == 1;
         any_epsd = any_epsd || cf[l]->rolling == 2;
       }
-#define BPM_CF(field) vd{cf[0]->field, cf[1]->field, cf[2]->field, cf[3]->field}
+#define BPM_CF(field) Lanes([&](int l) { return cf[l]->field; })
       const vd e_star = BPM_CF(e_star), g_star = BPM_CF(g_star), beta = BPM_CF(beta),
                mu_s = BPM_CF(mu_s), mu_r = BPM_CF(mu_r);
 #undef BPM_CF
@@ -136,15 +137,13 @@ int BPM_PAIR_PASS_FN(const Args& a, int begin, int end) {
       v3 t_i = Cross(n * arm_i, -f);
       v3 t_j = Cross(n * -arm_j, f);
       if (any_a) {
-        const vm is_a = {cf[0]->rolling == 1 ? -1LL : 0LL, cf[1]->rolling == 1 ? -1LL : 0LL,
-                         cf[2]->rolling == 1 ? -1LL : 0LL, cf[3]->rolling == 1 ? -1LL : 0LL};
+        const vm is_a = LaneMask([&](int l) { return cf[l]->rolling == 1; });
         t_i = Sel(is_a, t_i + TypeATorque(mu_r, fn_el, arm_i, w_i), t_i);
         t_j = Sel(is_a, t_j + TypeATorque(mu_r, fn_el, arm_j, w_j), t_j);
       }
       v3 mr = {vd{}, vd{}, vd{}};
       if (any_epsd) {
-        const vm is_e = {cf[0]->rolling == 2 ? -1LL : 0LL, cf[1]->rolling == 2 ? -1LL : 0LL,
-                         cf[2]->rolling == 2 ? -1LL : 0LL, cf[3]->rolling == 2 ? -1LL : 0LL};
+        const vm is_e = LaneMask([&](int l) { return cf[l]->rolling == 2; });
         v3 w_rel = w_i - w_j;
         w_rel = w_rel - n * Dot(w_rel, n);                      // rolling only, twist excluded
         mr = Gather3(a.history[0].rolling_moment, kk, static_cast<long>(sizeof(RawHistory)));

@@ -1,13 +1,40 @@
-// Four-lane arithmetic for the engine's vectorised passes (bond_pass_kernel.inc,
+// Four- or eight-lane arithmetic for the engine's vectorised passes (bond_pass_kernel.inc,
 // pair_pass_kernel.inc): GCC vector extensions, each operator lane by lane the IEEE operation
 // of the scalar code, Eigen's order of evaluation spelled out (dot = (x x' + y y') + z z', cross
 // as Eigen's MatrixBase::cross, v * s per component). Included inside an anonymous namespace of
-// a kernel file built with -mavx2 (its own copy: no symbol shared with other files), after
-// <cmath> and <immintrin.h>; no Eigen (bond_pass.h says why).
+// a kernel file built with -mavx2 (4 lanes) or -mavx512f (BPM_SIMD_LANES = 8), its own copy: no
+// symbol shared with other files; after <cmath>, <utility> and <immintrin.h>; no Eigen
+// (bond_pass.h says why).
 
-constexpr int kLanes = 4;
-typedef double vd __attribute__((vector_size(32)));
-typedef long long vm __attribute__((vector_size(32)));  // lane masks: all ones or zero
+#ifndef BPM_SIMD_LANES
+#define BPM_SIMD_LANES 4
+#endif
+constexpr int kLanes = BPM_SIMD_LANES;
+typedef double vd __attribute__((vector_size(8 * kLanes)));
+typedef long long vm __attribute__((vector_size(8 * kLanes)));  // lane masks: all ones or zero
+
+// {f(0), f(1), ..., f(kLanes - 1)}: a vector built lane by lane (one insert per lane).
+template <class V, class F>
+[[gnu::always_inline]] inline V MakeLanes(F&& f) {
+  return [&]<int... L>(std::integer_sequence<int, L...>) {
+    return V{f(L)...};
+  }(std::make_integer_sequence<int, kLanes>{});
+}
+template <class F>
+[[gnu::always_inline]] inline vd Lanes(F&& f) {
+  return MakeLanes<vd>(f);
+}
+// All ones in the lanes where pred(l), zero elsewhere.
+template <class F>
+[[gnu::always_inline]] inline vm LaneMask(F&& pred) {
+  return MakeLanes<vm>([&](int l) { return pred(l) ? -1LL : 0LL; });
+}
+// True where every lane of m is set.
+[[gnu::always_inline]] inline bool AllLanes(vm m) {
+  long long all = m[0];
+  for (int l = 1; l < kLanes; ++l) all &= m[l];
+  return all != 0;
+}
 
 struct v3 {
   vd x, y, z;
@@ -19,10 +46,17 @@ struct v3 {
 [[gnu::always_inline]] inline v3 Sel(vm m, const v3& a, const v3& b) {
   return {Sel(m, a.x, b.x), Sel(m, a.y, b.y), Sel(m, a.z, b.z)};
 }
+#if BPM_SIMD_LANES == 8
+// All lanes through the masked form: GCC 12's _mm512_sqrt_pd reads an undefined operand
+// (a false -Wmaybe-uninitialized); with a full mask it is the same vsqrtpd.
+[[gnu::always_inline]] inline vd Sqrt(vd a) {
+  return (vd)_mm512_mask_sqrt_pd((__m512d)a, (__mmask8)0xff, (__m512d)a);
+}
+#else
 [[gnu::always_inline]] inline vd Sqrt(vd a) { return (vd)_mm256_sqrt_pd((__m256d)a); }
+#endif
 [[gnu::always_inline]] inline vd Abs(vd a) {  // std::abs: the sign bit cleared
-  const long long mask = 0x7fffffffffffffffLL;
-  return (vd)((vm)a & (vm){mask, mask, mask, mask});
+  return (vd)((vm)a & 0x7fffffffffffffffLL);
 }
 [[gnu::always_inline]] inline v3 operator+(const v3& a, const v3& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
@@ -58,21 +92,21 @@ struct v3 {
 }
 
 [[gnu::always_inline]] inline vd Gather(const double* p, const int* id) {
-  return vd{p[id[0]], p[id[1]], p[id[2]], p[id[3]]};
+  return Lanes([&](int l) { return p[id[l]]; });
 }
 [[gnu::always_inline]] inline v3 Gather3(const double* p, const int* id) {
-  const double *p0 = p + 3 * id[0], *p1 = p + 3 * id[1], *p2 = p + 3 * id[2],
-               *p3 = p + 3 * id[3];
-  return {vd{p0[0], p1[0], p2[0], p3[0]}, vd{p0[1], p1[1], p2[1], p3[1]},
-          vd{p0[2], p1[2], p2[2], p3[2]}};
+  const double* q[kLanes];
+  for (int l = 0; l < kLanes; ++l) q[l] = p + 3 * id[l];
+  return {Lanes([&](int l) { return q[l][0]; }), Lanes([&](int l) { return q[l][1]; }),
+          Lanes([&](int l) { return q[l][2]; })};
 }
 // The three doubles at `first` of element id[l] of an array of structs `stride` bytes apart.
 [[gnu::always_inline]] inline v3 Gather3(const double* first, const int* id, long stride) {
   const char* base = reinterpret_cast<const char*>(first);
   const double* p[kLanes];
   for (int l = 0; l < kLanes; ++l) p[l] = reinterpret_cast<const double*>(base + id[l] * stride);
-  return {vd{p[0][0], p[1][0], p[2][0], p[3][0]}, vd{p[0][1], p[1][1], p[2][1], p[3][1]},
-          vd{p[0][2], p[1][2], p[2][2], p[3][2]}};
+  return {Lanes([&](int l) { return p[l][0]; }), Lanes([&](int l) { return p[l][1]; }),
+          Lanes([&](int l) { return p[l][2]; })};
 }
 [[gnu::always_inline]] inline void Store3(double* p, const v3& v, int l) {
   p[0] = v.x[l];

@@ -167,6 +167,7 @@ Result Scalar(const Scene& s, const BondParameters& p, double dt, int begin, int
 std::vector<std::pair<std::string, Kernel>> Kernels() {
   std::vector<std::pair<std::string, Kernel>> k = {{"dispatched", &bond_pass::Run}};
   if (CpuHasAvx2()) k.push_back({"avx2", &bond_pass::RunAvx2});
+  if (CpuHasAvx512()) k.push_back({"avx512", &bond_pass::RunAvx512});
   return k;
 }
 

@@ -168,6 +168,7 @@ Result Scalar(const Scene& s, const ContactOptions& options, double dt, int begi
 std::vector<std::pair<std::string, Kernel>> Kernels() {
   std::vector<std::pair<std::string, Kernel>> k = {{"dispatched", &pair_pass::Run}};
   if (CpuHasAvx2()) k.push_back({"avx2", &pair_pass::RunAvx2});
+  if (CpuHasAvx512()) k.push_back({"avx512", &pair_pass::RunAvx512});
   return k;
 }
 

@@ -211,29 +211,37 @@ TEST(DischargeRun, IsBitwiseIdenticalOnOneAndTwoThreads) {
 }
 
 TEST(DischargeRun, IsBitwiseTheSameOnTheScalarLawsAsOnTheVectorisedPasses) {
-  // The AVX2 bond and pair passes (bond_model/src/bond_pass.h, pair_pass.h) against the scalar
-  // laws, through the whole engine: blocks dropped fast enough to break bonds on the wheel.
+  // The AVX2 and AVX-512 bond and pair passes (bond_model/src/bond_pass.h, pair_pass.h) against
+  // the scalar laws, through the whole engine: blocks dropped fast enough to break bonds on the
+  // wheel.
   if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU runs the scalar laws only";
   DischargeOptions o = Small(3, 0.012);
   o.block_drop_speed = 10.0;
   const DischargeBlock block = ReadDischargeBlock(kBlock);
-  SetScalarPassesForTesting(true);
+  SetPassLevelForTesting(PassLevel::kScalar);
   DischargeScene a = BuildDischargeScene(o, block);
   a.sim->RunUntil(0.012);
-  SetScalarPassesForTesting(false);
-  DischargeScene b = BuildDischargeScene(o, block);
-  b.sim->RunUntil(0.012);
   ASSERT_GT(a.sim->breakage_log().size(), 50u) << "the run must break bonds";
-  ASSERT_EQ(a.sim->breakage_log().size(), b.sim->breakage_log().size());
-  for (std::size_t k = 0; k < a.sim->breakage_log().size(); ++k) {
-    EXPECT_EQ(a.sim->breakage_log()[k].bond, b.sim->breakage_log()[k].bond) << k;
-    EXPECT_EQ(a.sim->breakage_log()[k].sigma, b.sim->breakage_log()[k].sigma) << k;
+  std::vector<PassLevel> levels = {PassLevel::kAvx2};
+  if (CpuHasAvx512()) levels.push_back(PassLevel::kAvx512);
+  for (PassLevel level : levels) {
+    SCOPED_TRACE(PassLevelName(level));
+    SetPassLevelForTesting(level);
+    ASSERT_EQ(UsedPassLevel(), level);
+    DischargeScene b = BuildDischargeScene(o, block);
+    b.sim->RunUntil(0.012);
+    ASSERT_EQ(a.sim->breakage_log().size(), b.sim->breakage_log().size());
+    for (std::size_t k = 0; k < a.sim->breakage_log().size(); ++k) {
+      EXPECT_EQ(a.sim->breakage_log()[k].bond, b.sim->breakage_log()[k].bond) << k;
+      EXPECT_EQ(a.sim->breakage_log()[k].sigma, b.sim->breakage_log()[k].sigma) << k;
+    }
+    for (int i = 0; i < a.sim->particles().size(); ++i) {
+      ASSERT_EQ(a.sim->particles().x[i], b.sim->particles().x[i]) << i;
+      ASSERT_EQ(a.sim->particles().v[i], b.sim->particles().v[i]) << i;
+      ASSERT_EQ(a.sim->particles().w[i], b.sim->particles().w[i]) << i;
+    }
   }
-  for (int i = 0; i < a.sim->particles().size(); ++i) {
-    ASSERT_EQ(a.sim->particles().x[i], b.sim->particles().x[i]) << i;
-    ASSERT_EQ(a.sim->particles().v[i], b.sim->particles().v[i]) << i;
-    ASSERT_EQ(a.sim->particles().w[i], b.sim->particles().w[i]) << i;
-  }
+  SetPassLevelForTesting(PassLevel::kAvx512);  // no cap: what the CPU has
 }
 
 TEST(DischargeOptions, RejectsBadInput) {
