@@ -104,6 +104,15 @@ int Simulation::AddBond(int i, int j) {
   return static_cast<int>(bonds_.size()) - 1;
 }
 
+void Simulation::SetWatchBox(const Vec3& lo, const Vec3& hi) {
+  if (!(lo.array() < hi.array()).all())
+    ThrowInput("watch box: lo must be below hi on every axis");
+  watch_ = true;
+  watch_lo_ = lo;
+  watch_hi_ = hi;
+  watched_.clear();
+}
+
 void Simulation::Deactivate(int i) {
   p_.active[i] = 0;
   p_.v[i].setZero();

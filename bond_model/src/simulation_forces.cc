@@ -37,6 +37,7 @@ int Simulation::ForcePass(double dt, bool kick) {
     wall_nslots_.resize(n, 0);
   }
   wall_f_.resize(n);  // zeroed per particle by the wall pass
+  if (watch_ && kick) watch_out_.resize(n);  // set per particle by the gather
   wall_t_.resize(n);
   // Wall poses at this time, once per step.
   const int nw = static_cast<int>(walls_.size());
@@ -89,6 +90,11 @@ int Simulation::ForcePass(double dt, bool kick) {
         wall_loads_[slot.wall].force += slot.force_on_wall;
         wall_loads_[slot.wall].torque += slot.torque_on_wall;
       }
+  if (watch_ && kick) {
+    watched_.clear();
+    for (int i = 0; i < n; ++i)
+      if (watch_out_[i]) watched_.push_back(i);
+  }
   if (wall_overflow_)
     ThrowSimulation("a particle touches more than 8 wall features at t = " +
                     std::to_string(time_) + " s: mesh too fine for the spheres?");
@@ -375,12 +381,21 @@ void Simulation::GatherForces(bool kick, double dt, int* bad) {
   // the wall pass's barrier): the touch test predicts well and saves the loads.
   const bool sparse = 5LL * contacts_ < static_cast<long long>(pair_i_.size());
   int my_bad = -1;
+  const bool watch = watch_ && kick;
+  const Vec3 lo = watch_lo_, hi = watch_hi_;
 #pragma omp for schedule(static) nowait
   for (int i = 0; i < n; ++i) {
     if (!p_.active[i]) {
       p_.f[i].setZero();
       p_.tq[i].setZero();
+      if (watch) watch_out_[i] = 0;
       continue;
+    }
+    if (watch) {  // the position of this step (the drift is done); NaN compares false
+      const Vec3& x = p_.x[i];
+      const bool inside = x.x() > lo.x() && x.x() < hi.x() && x.y() > lo.y() && x.y() < hi.y() &&
+                          x.z() > lo.z() && x.z() < hi.z();
+      watch_out_[i] = inside ? 0 : 1;
     }
     Vec3 f = p_.mass[i] * g + wall_f_[i];
     Vec3 t = wall_t_[i];

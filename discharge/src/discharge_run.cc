@@ -1,10 +1,12 @@
 // RunDischarge: the step loop of a discharge run, the ground bookkeeping and the run folder.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "bond_model/atomic_file.h"
 #include "bond_model/error.h"
@@ -20,13 +22,34 @@ namespace {
 
 double Finite(double v) { return std::isfinite(v) ? v : -1.0; }
 
+// The box whose strict inside holds no sphere that TrackGround sorts out: below its floor a
+// sphere may have landed (z - r <= ground_z + 0.02 r gives z <= ground_z + 1.02 r; 1.03 r_max
+// leaves room for rounding), past its other faces it is a stray. With it, the engine lists after
+// each step the spheres TrackGround must look at (Simulation::watched(), found by the threads of
+// the force pass) and TrackGround reads no other position. False where the box is empty (a
+// domain smaller than the ground margin): TrackGround then looks at every sphere.
+bool WatchGround(const DischargeOptions& o, const DischargeScene& sc, Simulation& sim) {
+  double r_max = 0.0;
+  for (double r : sim.particles().radius) r_max = std::max(r_max, r);
+  const Vec3 lo(-0.5 * o.discharger.ground_width, sc.outlet_y - o.discharger.ground_length,
+                sc.ground_z + 1.03 * r_max);
+  const Vec3 hi(0.5 * o.discharger.ground_width, 0.5, 1.0);
+  if (!(lo.array() < hi.array()).all()) return false;
+  sim.SetWatchBox(lo, hi);
+  return true;
+}
+
 // Sorts every active sphere that reached the ground or left the domain: landings are recorded
-// and laid on the ground (deactivated); strays are removed and counted.
+// and laid on the ground (deactivated); strays are removed and counted. Looks at the spheres of
+// `candidates` (ascending; null: all), which must hold every sphere that qualifies.
 void TrackGround(const DischargeOptions& o, const DischargeScene& sc, Simulation& sim,
-                 std::vector<std::uint8_t>* state, DischargeSummary* s) {
+                 const std::vector<int>* candidates, std::vector<std::uint8_t>* state,
+                 DischargeSummary* s) {
   const Particles& p = sim.particles();
   const double t = sim.time();
-  for (int i = 0; i < p.size(); ++i) {
+  const int n = candidates ? static_cast<int>(candidates->size()) : p.size();
+  for (int k = 0; k < n; ++k) {
+    const int i = candidates ? (*candidates)[k] : k;
     if (!p.active[i]) continue;
     const Vec3& x = p.x[i];
     const bool stray = x.z() < sc.ground_z || std::abs(x.x()) > 0.5 * o.discharger.ground_width ||
@@ -250,6 +273,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   }
   CheckpointFolder folder(ck.dir);
   if (ck.enabled() && !ck.resuming()) folder.Clear();
+  const bool watching = WatchGround(o, sc, sim);
   // Snapshot k is taken at the first step with t >= k duration / snapshots (k = 0 before the
   // first step); on resume the count follows from the time, so it needs no checkpoint entry.
   const bool snapshots = o.snapshots > 0 && !o.out_dir.empty();
@@ -277,7 +301,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
       folder.Commit();
     }
     sim.Step();
-    TrackGround(o, sc, sim, &state, &s);
+    TrackGround(o, sc, sim, watching ? &sim.watched() : nullptr, &state, &s);
     const double tq = sim.wall_loads()[sc.wheel_wall].torque.dot(axis);
     torque_sum += tq;
     interval_torque += tq;

@@ -103,6 +103,15 @@ class Simulation {
   // Number of particle-particle pairs in the neighbour list (for diagnostics).
   std::size_t neighbor_pairs() const { return pair_i_.size(); }
 
+  // The particles a caller should look at after a step, for a caller that watches spheres leave
+  // a region (the discharge's ground and domain bounds) and would otherwise read every position
+  // every step on one thread. After SetWatchBox(lo, hi), every Step lists in watched(),
+  // ascending, the active spheres whose centre is not strictly inside the box (lo, hi) (a
+  // non-finite centre included). The threads of the force pass find them, each among its own
+  // spheres. Before the first Step, and without a box, watched() is empty.
+  void SetWatchBox(const Vec3& lo, const Vec3& hi);
+  const std::vector<int>& watched() const { return watched_; }
+
   // Internal state for checkpoint/restart: contact histories keyed by pair.
   struct PairHistory { int i, j; ContactHistory h; };
   std::vector<PairHistory> ExportContactHistory() const;
@@ -194,6 +203,12 @@ class Simulation {
   struct MeshIndex;
   std::vector<std::shared_ptr<MeshIndex>> mesh_index_;  // per wall (null for planes)
   double wall_reach_speed_ = 0.0;  // m/s, fastest wall-point speed (for the rebuild test)
+
+  // SetWatchBox: the box, whether one is set, and per sphere whether it was outside (this step).
+  bool watch_ = false;
+  Vec3 watch_lo_ = Vec3::Zero(), watch_hi_ = Vec3::Zero();
+  std::vector<std::uint8_t> watch_out_;
+  std::vector<int> watched_;
 
   // Blow-up detection (first offending pair found in the pair pass).
   mutable int blow_i_ = -1, blow_j_ = -1;
