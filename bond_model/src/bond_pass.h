@@ -1,9 +1,10 @@
-// The engine's bond pass, vectorised: UpdateBondInline (bond_law_inline.h) on four bonds at a
-// time, lane by lane the same operations in the same order, so that every bond's result is bitwise
-// the scalar one (IEEE 754 +, -, *, / and sqrt are correctly rounded in every lane; no FMA
+// The engine's bond pass, vectorised: UpdateBondInline (bond_law_inline.h) on four or eight bonds
+// at a time, lane by lane the same operations in the same order, so that every bond's result is
+// bitwise the scalar one (IEEE 754 +, -, *, / and sqrt are correctly rounded in every lane; no FMA
 // contraction; sin and cos of the spin from the same series or the same libm calls,
-// spin_sincos.h). The kernel (bond_pass_kernel.inc) is built with -mavx2 (bond_pass_avx2.cc)
-// and run where the CPU has AVX2; elsewhere Run applies the scalar law bond by bond (RunScalar),
+// spin_sincos.h). The kernel (bond_pass_kernel.inc) is built with -mavx2 (bond_pass_avx2.cc,
+// four lanes) and with -mavx512f -mavx512dq (bond_pass_avx512.cc, eight lanes) and run where the
+// CPU has them; elsewhere Run applies the scalar law bond by bond (RunScalar),
 // since the kernel at the baseline SSE2 ISA was slower than the scalar law (0.85x,
 // bench/bench_kernels). Private to bond_model/src.
 //

@@ -1,6 +1,7 @@
-// The body of the vectorised bond pass (bond_pass.h), included by bond_pass_avx2.cc with
-// BPM_BOND_PASS_FN set to the function to define. Each line below is the
-// line of UpdateBondInline (bond_law_inline.h) beside it in the comment, on four bonds at once:
+// The body of the vectorised bond pass (bond_pass.h), included by bond_pass_avx2.cc (four lanes)
+// and bond_pass_avx512.cc (eight) with BPM_BOND_PASS_FN set to the function to define. Each line
+// below is the line of UpdateBondInline (bond_law_inline.h) beside it in the comment, on kLanes
+// bonds at once:
 // the same operations on the same operands in the same order, with Eigen's order of evaluation
 // spelled out (dot = (x x' + y y') + z z', cross as Eigen's MatrixBase::cross, v * s per
 // component). Branches become lane selects. Test: BondPassKernel.* (tests/bond_model).

@@ -1,9 +1,10 @@
 // The engine's sphere-sphere contact pass, vectorised: for each pair of the neighbour list, the
 // Hertz-Mindlin law of ComputeContactInline (contact_law_inline.h) as the scalar pair pass in
-// simulation_forces.cc applied it, on four contacts at a time, lane by lane the same operations in
-// the same order: every pair's history and loads are bitwise the scalar ones. Pairs not in
-// contact are sorted out first, so the lanes carry contacts only. The kernel
-// (pair_pass_kernel.inc) is built with -mavx2 (pair_pass_avx2.cc) and run where the CPU has AVX2;
+// simulation_forces.cc applied it, on four or eight contacts at a time, lane by lane the same
+// operations in the same order: every pair's history and loads are bitwise the scalar ones.
+// Pairs not in contact are sorted out first, so the lanes carry contacts only. The kernel
+// (pair_pass_kernel.inc) is built with -mavx2 (pair_pass_avx2.cc, four lanes) and with -mavx512f
+// -mavx512dq (pair_pass_avx512.cc, eight) and run where the CPU has them;
 // elsewhere Run applies the scalar law pair by pair (RunScalar: the kernel at the baseline SSE2
 // ISA was slower, 0.87x, bench/bench_kernels). No Eigen in the kernel's files (bond_pass.h says why): the engine's data are seen
 // through the mirror structs below, whose layout pair_pass.cc and the engine check. Private to

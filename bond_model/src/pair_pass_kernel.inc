@@ -1,7 +1,7 @@
-// The body of the vectorised pair pass (pair_pass.h), included by pair_pass_avx2.cc with
-// BPM_PAIR_PASS_FN set to the function to define. The lines mirror
-// Simulation::ComputePairForces before it was vectorised and ComputeContactInline
-// (contact_law_inline.h, its lines in the comments), with the four-lane operators of
+// The body of the vectorised pair pass (pair_pass.h), included by pair_pass_avx2.cc (four lanes)
+// and pair_pass_avx512.cc (eight) with BPM_PAIR_PASS_FN set to the function to define. The lines
+// mirror Simulation::ComputePairForces before it was vectorised and ComputeContactInline
+// (contact_law_inline.h, its lines in the comments), with the kLanes-lane operators of
 // simd_lanes.inc. Test: PairPassKernel.* (tests/bond_model).
 #include <cmath>
 #include <cstdint>
