@@ -16,6 +16,8 @@
 #include "bond_model/error.h"
 #include "bond_model/simulation.h"
 
+#include "../support/lcg.h"
+
 namespace bpm {
 namespace {
 
@@ -490,13 +492,7 @@ TEST(BondRigidRotation, PairTumblingAboutPerpendicularAxisBuildsNoSpuriousStress
 
 // Deterministic pseudo-random numbers in [-1, 1] (no dependence on the standard library's
 // distributions, which differ between implementations).
-struct Lcg {
-  std::uint64_t s;
-  double Next() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(s >> 11) / static_cast<double>(1ull << 53) * 2.0 - 1.0;
-  }
-};
+using bpm::testing::Lcg;
 
 TEST(BondedChainEnergy, UndampedChainKeepsKineticPlusBondEnergyWithinOnePercent) {
   // 5 spheres, gap 0.2 R (no contacts), R_B = R so that the axial period

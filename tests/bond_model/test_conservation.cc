@@ -9,18 +9,14 @@
 
 #include "bond_model/simulation.h"
 
+#include "../support/lcg.h"
+
 namespace bpm {
 namespace {
 
 constexpr double kR = 0.5e-3;  // m
 
-struct Lcg {  // deterministic numbers in [-1, 1], independent of the standard library
-  std::uint64_t s;
-  double Next() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(s >> 11) / static_cast<double>(1ull << 53) * 2.0 - 1.0;
-  }
-};
+using bpm::testing::Lcg;
 
 MaterialTable Materials() {
   MaterialTable t;

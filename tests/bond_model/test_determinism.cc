@@ -18,19 +18,15 @@
 #include "bond_model/error.h"
 #include "bond_model/scene.h"
 
+#include "../support/lcg.h"
+
 namespace bpm {
 namespace {
 
 constexpr double kR = 1.1005e-3;  // m
 constexpr int kNx = 8, kNy = 8, kNz = 10;  // 640 spheres
 
-struct Lcg {  // deterministic numbers in [-1, 1], independent of the standard library
-  std::uint64_t s;
-  double Next() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(s >> 11) / static_cast<double>(1ull << 53) * 2.0 - 1.0;
-  }
-};
+using bpm::testing::Lcg;
 
 // A lattice of granules (spacing 2.1 R) in 2 x 2 x 2 bonded groups, falling at 1 m/s with random
 // velocities of +-0.5 m/s and spins, just above a floor plane.
