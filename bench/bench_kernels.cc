@@ -1,7 +1,9 @@
 // The engine's vectorised bond and pair passes (bond_model/src/bond_pass.h, pair_pass.h) against
 // the scalar laws they replaced (RunScalar: UpdateBondInline, ComputeContactInline, one bond or
-// contact at a time; what CPUs without AVX2 run), on the data of the paper's discharge: 20 copies of the shipped block (3 640 granules,
-// 10 560 Table 1 bonds, every pair closer than 1.1 (R_i + R_j)), small random velocities. Each
+// contact at a time; what CPUs without AVX2 run), the four-lane AVX2 kernels and, where the CPU
+// has AVX-512, the eight-lane ones, on the data of the paper's discharge: 20 copies of the shipped
+// block (3 640 granules, 10 560 Table 1 bonds, every pair closer than 1.1 (R_i + R_j)), small
+// random velocities. Each
 // variant starts from the same state, runs the same number of passes, and is timed in the same
 // invocation; the figures are ns per bond and per contact and the ratios to the scalar law.
 // Prints whether every variant's final state is bitwise the scalar one. Asserts nothing.

@@ -168,7 +168,7 @@ void Simulation::ComputeBondForces(double dt) {
       BondPassArgs(options_.bonds, dt, bonds_, bond_sec_,
                    {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material},
                    {bond_f_, bond_ti_, bond_tj_, bond_broke_, bond_failed_});
-  constexpr int kChunk = 64;  // bonds per work item (a multiple of the kernel's 4 lanes)
+  constexpr int kChunk = 64;  // bonds per work item (a multiple of the kernels' 4 and 8 lanes)
   const int nchunks = (nb + kChunk - 1) / kChunk;
 #pragma omp for schedule(static) nowait
   for (int c = 0; c < nchunks; ++c) bond_pass::Run(a, c * kChunk, std::min(nb, (c + 1) * kChunk));
