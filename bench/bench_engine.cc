@@ -255,6 +255,14 @@ Figures TimeRun(const std::string& name, bpm::Simulation* sim, long long steps, 
       name.c_str(), sim->particles().size(), threads, steps, f.seconds, f.cpu_seconds, f.psps,
       1e9 / f.psps, builds, builds1 - builds0, sim->contact_count(), sim->neighbor_pairs(),
       sim->broken_bond_count(), CentreZ(*sim), sim->kinetic_energy());
+  const bpm::ThreadSplit& split = sim->thread_split();
+  if (split.threads() > 1) {  // where the threads' time went (ThreadSplit's timers)
+    std::printf("  threads' work in the step's passes (s):");
+    for (double b : split.total_busy()) std::printf(" %.3f", b);
+    std::printf("  split at");
+    for (int t = 1; t < split.threads(); ++t) std::printf(" %d", split.begin(t));
+    std::printf(" of %d\n", split.particles());
+  }
   std::printf(
       "RESULT case=%s n=%d threads=%d steps=%lld seconds=%.6f cpu_seconds=%.6f psps=%.6e builds=%lld "
       "contacts=%d pairs=%zu zcm=%.6e ke=%.6e state=%016llx\n",

@@ -175,6 +175,8 @@ void Simulation::Prepare() {
   bond_f_.assign(bonds_.size(), Vec3::Zero());
   bond_ti_.assign(bonds_.size(), Vec3::Zero());
   bond_tj_.assign(bonds_.size(), Vec3::Zero());
+  bonds_by_first_ = std::is_sorted(bonds_.begin(), bonds_.end(),
+                                   [](const BondState& a, const BondState& b) { return a.i < b.i; });
   prepared_ = true;
   ComputeForces(0.0);
 }
@@ -196,8 +198,15 @@ void Simulation::Step() {
   };
   double dmax2 = 0.0;
   if (Parallel()) {
-#pragma omp parallel for schedule(static) reduction(max : dmax2)
-    for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
+    // Each thread its own particles (thread_split.h); the max does not depend on the split.
+    const int team = split_.threads(), split_n = split_.particles();
+#pragma omp parallel reduction(max : dmax2)
+    {
+      const int t = OwnThread(team, split_n, n);
+      const double t0 = omp_get_wtime();
+      for (int i = split_.begin(t); i < split_.end(t); ++i) dmax2 = std::max(dmax2, kick_drift(i));
+      split_.AddBusy(t, omp_get_wtime() - t0);
+    }
   } else {
     for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
   }
@@ -214,6 +223,7 @@ void Simulation::Step() {
   // Forces, then the second half kick and the finite check in the same parallel region.
   const int bad = ForcePass(dt, /*kick=*/true);
   if (bad >= 0) BlowUp(bad, "a non-finite position or velocity");
+  split_.EndStep();
 }
 
 void Simulation::RunUntil(double t_end, const std::function<bool(const Simulation&)>& observer) {
@@ -223,6 +233,16 @@ void Simulation::RunUntil(double t_end, const std::function<bool(const Simulatio
     Step();
     if (observer && !observer(*this)) break;
   }
+}
+
+int Simulation::OwnThread(int team, int split_n, int n) {
+  const int threads = omp_get_num_threads();
+  if (threads != team || split_n != n) {
+#pragma omp single
+    split_.Reset(threads, n);
+    // (the single's barrier: every thread sees the new split)
+  }
+  return omp_get_thread_num();
 }
 
 void Simulation::BlowUp(int i, const std::string& what) const {

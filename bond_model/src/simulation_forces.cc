@@ -62,17 +62,30 @@ int Simulation::ForcePass(double dt, bool kick) {
   contacts_ = 0;
   wall_overflow_ = false;
   int bad = -1;
-  // Pairs and bonds write their own slots (no barrier between them); the wall pass ends with a
-  // barrier, after which every thread sees the same blow-up state and gathers.
+  // Each thread computes the pairs, bonds and wall contacts of its own particles (thread_split.h),
+  // each into its own slots (no barrier between them); after one barrier, every thread sees the
+  // same blow-up state and gathers its own particles' slots. The time each thread works (not
+  // the time it waits at the barrier) moves the split towards equal work.
+  const int team = split_.threads(), split_n = split_.particles();
   auto body = [&] {
-    ComputePairForces(dt);
-    ComputeBondForces(dt);
-    ComputeWallForces(dt);
-    GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, &bad);
+    const int t = OwnThread(team, split_n, n);
+    const int lo = split_.begin(t), hi = split_.end(t);
+    double t0 = omp_get_wtime();
+    ComputePairForces(dt, lo, hi);
+    int b0, b1;
+    OwnBonds(t, &b0, &b1);
+    ComputeBondForces(dt, b0, b1);
+    ComputeWallForces(dt, lo, hi);
+    double busy = omp_get_wtime() - t0;
+#pragma omp barrier
+    t0 = omp_get_wtime();
+    GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, lo, hi, &bad);
+    busy += omp_get_wtime() - t0;
+    split_.AddBusy(t, busy);
   };
-  // Always a region of its own (of one thread when serial): the passes' work-sharing loops then
-  // bind to it, also when Step is called from inside a caller's parallel loop (calibration runs
-  // several simulations at once), where an orphaned loop would split over the caller's team.
+  // Always a region of its own (of one thread when serial), also when Step is called from inside
+  // a caller's parallel loop (calibration runs several simulations at once): the team is then one
+  // thread, and OwnThread gives it every particle.
 #pragma omp parallel if (Parallel())
   body();
   for (int b = 0; b < nb; ++b)
@@ -127,9 +140,27 @@ void Simulation::CheckOverlap(int i, int j, double overlap) const {
   }
 }
 
-// The passes below are orphaned work-sharing loops, called only inside ForcePass's parallel
-// region (a team of one thread for serial scenes), over whose team they split their loops.
-void Simulation::ComputePairForces(double dt) {
+// The passes below are called by every thread of ForcePass's parallel region (a team of one
+// thread for serial scenes), each on its own particles' share.
+void Simulation::OwnBonds(int t, int* begin, int* end) const {
+  const int nb = static_cast<int>(bonds_.size());
+  if (!bonds_by_first_) {  // an even share of the list
+    const int threads = split_.threads();
+    *begin = static_cast<int>(static_cast<long long>(nb) * t / threads);
+    *end = static_cast<int>(static_cast<long long>(nb) * (t + 1) / threads);
+    return;
+  }
+  auto first_at = [&](int i) {  // the first bond whose first sphere is i or above
+    return static_cast<int>(
+        std::lower_bound(bonds_.begin(), bonds_.end(), i,
+                         [](const BondState& b, int v) { return b.i < v; }) -
+        bonds_.begin());
+  };
+  *begin = t == 0 ? 0 : first_at(split_.begin(t));
+  *end = t == split_.threads() - 1 ? nb : first_at(split_.end(t));
+}
+
+void Simulation::ComputePairForces(double dt, int lo, int hi) {
   // The vectorised pass (pair_pass.h): bitwise ComputeContactInline on every contact.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Winvalid-offsetof"  // PairOut holds Eigen vectors
@@ -140,6 +171,9 @@ void Simulation::ComputePairForces(double dt) {
 #pragma GCC diagnostic pop
   const int np = static_cast<int>(pair_i_.size());
   if (np == 0) return;
+  // The pairs whose first sphere is one of this thread's (pair_start_: CSR by first sphere).
+  const int k0 = pair_start_[lo], k1 = pair_start_[hi];
+  if (k0 == k1) return;
   // pair_rstar_: radius_i radius_j / rsum, pair_mstar_: 1 / (inv_mass_i + inv_mass_j), both
   // from the list build.
   pair_pass::Args a = PairPassArgs(
@@ -150,28 +184,20 @@ void Simulation::ComputePairForces(double dt) {
     static_cast<const Simulation*>(sim)->CheckOverlap(i, j, overlap);
   };
   a.context = this;
-  constexpr int kChunk = 256;  // pairs per work item
-  const int nchunks = (np + kChunk - 1) / kChunk;
-  int contacts = 0;
-#pragma omp for schedule(static) nowait
-  for (int c = 0; c < nchunks; ++c)
-    contacts += pair_pass::Run(a, c * kChunk, std::min(np, (c + 1) * kChunk));
+  const int contacts = pair_pass::Run(a, k0, k1);
 #pragma omp atomic
   contacts_ += contacts;
 }
 
-void Simulation::ComputeBondForces(double dt) {
-  // The vectorised pass (bond_pass.h): bitwise UpdateBondInline on every bond, four at a time.
-  const int nb = static_cast<int>(bonds_.size());
-  if (nb == 0) return;
+void Simulation::ComputeBondForces(double dt, int b0, int b1) {
+  // The vectorised pass (bond_pass.h): bitwise UpdateBondInline on every bond, four or eight at a
+  // time; bonds [b0, b1).
+  if (b0 >= b1) return;
   const bond_pass::Args a =
       BondPassArgs(options_.bonds, dt, bonds_, bond_sec_,
                    {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material},
                    {bond_f_, bond_ti_, bond_tj_, bond_broke_, bond_failed_});
-  constexpr int kChunk = 64;  // bonds per work item (a multiple of the kernels' 4 and 8 lanes)
-  const int nchunks = (nb + kChunk - 1) / kChunk;
-#pragma omp for schedule(static) nowait
-  for (int c = 0; c < nchunks; ++c) bond_pass::Run(a, c * kChunk, std::min(nb, (c + 1) * kChunk));
+  bond_pass::Run(a, b0, b1);
 }
 
 namespace {
@@ -201,6 +227,13 @@ bool SharesFeature(const TriMesh& m, const MeshHit& h, int other_tri) {
   }
 }
 
+// Out of line: built inline, the hit's temporary was stored on the stack before the test, and
+// the test read dist back from there (a store-to-load stall in the loop over the planes that
+// every sphere runs every step; perf annotate).
+[[gnu::noinline]] void PushPlaneHit(std::vector<MeshHit>* hits, int wall, double dist) {
+  hits->push_back({wall, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
+}
+
 // A plane whose normal is +-e_axis (axis -1: any other plane) at plane_p[axis] = offset.
 struct AxisPlane {
   int axis = -1;
@@ -226,8 +259,7 @@ AxisPlane AxisPlaneOf(const Pose& q) {
 
 }  // namespace
 
-void Simulation::ComputeWallForces(double dt) {
-  const int n = p_.size();
+void Simulation::ComputeWallForces(double dt, int lo, int hi) {
   const int nw = static_cast<int>(walls_.size());
   const WallPose* pose = wall_pose_.data();
   const int* planes = plane_walls_.data();
@@ -239,8 +271,7 @@ void Simulation::ComputeWallForces(double dt) {
   std::vector<AxisPlane> axis_planes(nplanes);
   for (int q = 0; q < nplanes; ++q) axis_planes[q] = AxisPlaneOf(pose[planes[q]]);
   WallSlot fresh[kWallSlots];
-#pragma omp for schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for (int i = lo; i < hi; ++i) {
     wall_f_[i].setZero();
     wall_t_[i].setZero();
     if (!p_.active[i] || p_.fixed[i] || nw == 0) {
@@ -264,7 +295,7 @@ void Simulation::ComputeWallForces(double dt) {
       } else {
         dist = (xi - pose[w].plane_p).dot(pose[w].plane_n);
       }
-      if (dist < ri) hits.push_back({w, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
+      if (dist < ri) PushPlaneHit(&hits, w, dist);
     }
     const bool no_mesh = tri_start_[i] == tri_start_[i + 1];
     if (hits.empty() && no_mesh) {  // the common case: free flight, away from every wall
@@ -373,18 +404,16 @@ Vec3 Simulation::WallPose::VelocityAt(const Vec3& x) const {
   return v;
 }
 
-void Simulation::GatherForces(bool kick, double dt, int* bad) {
-  const int n = p_.size();
+void Simulation::GatherForces(bool kick, double dt, int begin, int end, int* bad) {
   const Vec3 g = options_.gravity;
   const bool bonded = !bond_adj_start_.empty();
   // Fewer than 1 in 5 pairs in contact (contacts_ is complete: the pair pass added to it before
-  // the wall pass's barrier): the touch test predicts well and saves the loads.
+  // the barrier ahead of the gather): the touch test predicts well and saves the loads.
   const bool sparse = 5LL * contacts_ < static_cast<long long>(pair_i_.size());
   int my_bad = -1;
   const bool watch = watch_ && kick;
   const Vec3 lo = watch_lo_, hi = watch_hi_;
-#pragma omp for schedule(static) nowait
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     if (!p_.active[i]) {
       p_.f[i].setZero();
       p_.tq[i].setZero();

@@ -63,9 +63,11 @@ std::string SceneToml(int threads) {
   return s.str();
 }
 
-std::unique_ptr<Simulation> RunScene(int threads, int steps) {
+// `bounds`, if not empty, fixes the particles each thread owns (ThreadSplit::Fix).
+std::unique_ptr<Simulation> RunScene(int threads, int steps, std::vector<int> bounds = {}) {
   const Scene scene = LoadSceneFromString(SceneToml(threads), "determinism.toml");
   auto sim = BuildSimulation(scene);
+  if (!bounds.empty()) sim->FixThreadSplitForTesting(std::move(bounds));
   // A side wall x = 0 made of two triangles, pushing into the pile at 0.2 m/s.
   auto mesh = std::make_shared<TriMesh>();
   const double a = 0.05;
@@ -129,6 +131,48 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveBitwiseIdenticalState) {
   }
 }
 
+// The threads' ownership of the particles (thread_split.h) moves with the measured work, so it
+// must change no bit: splits from even to all-on-one-thread give the one-thread state.
+TEST(Determinism, HowTheParticlesAreSplitOverTheThreadsChangesNoBit) {
+  const int steps = 300;
+  const int n = kNx * kNy * kNz;
+  auto ref = RunScene(1, steps);
+  ASSERT_GT(ref->broken_bond_count(), 0);
+  const std::vector<std::vector<int>> splits = {
+      {0, n / 2, n}, {0, 1, n}, {0, n - 1, n}, {0, 0, n}, {0, n, n}, {0, 97, 98, n}};
+  for (const auto& bounds : splits) {
+    const int threads = static_cast<int>(bounds.size()) - 1;
+    auto sim = RunScene(threads, steps, bounds);
+    std::ostringstream name;
+    for (int b : bounds) name << b << " ";
+    EXPECT_EQ(sim->thread_split().bounds(), bounds) << "the split was not kept: " << name.str();
+    const Particles& p = sim->particles();
+    const Particles& q = ref->particles();
+    EXPECT_TRUE(SameBits(p.x, q.x)) << "split " << name.str() << ": positions differ";
+    EXPECT_TRUE(SameBits(p.v, q.v)) << "split " << name.str() << ": velocities differ";
+    EXPECT_TRUE(SameBits(p.w, q.w)) << "split " << name.str() << ": angular velocities differ";
+    EXPECT_TRUE(SameBits(p.f, q.f)) << "split " << name.str() << ": forces differ";
+    EXPECT_TRUE(SameBits(p.tq, q.tq)) << "split " << name.str() << ": torques differ";
+    EXPECT_EQ(sim->contact_count(), ref->contact_count());
+    ASSERT_EQ(sim->breakage_log().size(), ref->breakage_log().size());
+    for (std::size_t w = 0; w < ref->wall_loads().size(); ++w)
+      EXPECT_EQ(sim->wall_loads()[w].force, ref->wall_loads()[w].force);
+  }
+}
+
+// The adaptive split (the default) counts the steps and keeps a valid partition of the particles.
+TEST(Determinism, TheAdaptiveSplitCoversEveryParticleOnce) {
+  const int n = kNx * kNy * kNz;
+  auto sim = RunScene(2, 200);
+  const ThreadSplit& s = sim->thread_split();
+  ASSERT_EQ(s.threads(), 2);
+  EXPECT_EQ(s.steps(), 200);
+  EXPECT_EQ(s.begin(0), 0);
+  EXPECT_EQ(s.end(1), n);
+  EXPECT_LE(s.begin(1), s.end(1));
+  EXPECT_GE(s.begin(1), 0);
+  for (double b : s.total_busy()) EXPECT_GT(b, 0.0);
+}
 
 // A small pile (serial: fewer than kParallelMin spheres) falling onto a plane, with contacts.
 std::unique_ptr<Simulation> SmallPile(int variant, int steps) {

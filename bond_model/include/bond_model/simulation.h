@@ -13,6 +13,7 @@
 #include "bond_model/contact_law.h"
 #include "bond_model/material.h"
 #include "bond_model/particles.h"
+#include "bond_model/thread_split.h"
 #include "bond_model/wall.h"
 
 namespace bpm {
@@ -112,6 +113,15 @@ class Simulation {
   void SetWatchBox(const Vec3& lo, const Vec3& hi);
   const std::vector<int>& watched() const { return watched_; }
 
+  // Which particles each thread owns in a step, and the seconds each thread worked
+  // (thread_split.h). The split follows the measured work unless SetAdaptiveSplit(false) keeps
+  // it even; the results are the same bits either way.
+  const ThreadSplit& thread_split() const { return split_; }
+  void SetAdaptiveSplit(bool on) { split_.set_adaptive(on); }
+  // Keeps the split at these bounds (ThreadSplit::Fix) while the team has bounds.size() - 1
+  // threads and there are bounds.back() particles; for tests.
+  void FixThreadSplitForTesting(std::vector<int> bounds) { split_.Fix(std::move(bounds)); }
+
   // Internal state for checkpoint/restart: contact histories keyed by pair.
   struct PairHistory { int i, j; ContactHistory h; };
   std::vector<PairHistory> ExportContactHistory() const;
@@ -130,13 +140,18 @@ class Simulation {
   bool NeedRebuild() const;
   bool NeedRebuild(double dmax2) const;     // from the largest squared displacement dmax2
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
-  void ComputePairForces(double dt);
-  void ComputeBondForces(double dt);
-  void ComputeWallForces(double dt);
+  void ComputePairForces(double dt, int lo, int hi);  // the pairs of particles [lo, hi)
+  void ComputeBondForces(double dt, int b0, int b1);  // bonds [b0, b1)
+  void ComputeWallForces(double dt, int lo, int hi);
   void BuildMeshIndex();
-  void GatherForces(bool kick, double dt, int* bad);  // kick: second half kick + finite check
+  void GatherForces(bool kick, double dt, int begin, int end, int* bad);  // kick: second half kick + finite check
   int ForcePass(double dt_increment, bool kick);     // one parallel region; returns bad or -1
   void CheckOverlap(int i, int j, double overlap) const;
+  // Inside a parallel region, by every thread of the team: the split reset for this team and
+  // these n particles where it was made for another (`team`, `split_n`: the split's, read
+  // before the region, so that every thread takes the same branch); returns the thread's index.
+  int OwnThread(int team, int split_n, int n);
+  void OwnBonds(int t, int* begin, int* end) const;  // the bonds thread t computes
   [[noreturn]] void BlowUp(int i, const std::string& what) const;
 
   MaterialTable materials_;
@@ -209,6 +224,11 @@ class Simulation {
   Vec3 watch_lo_ = Vec3::Zero(), watch_hi_ = Vec3::Zero();
   std::vector<std::uint8_t> watch_out_;
   std::vector<int> watched_;
+
+  // The threads' ownership of the particles, and whether bonds_ is sorted by its first sphere
+  // (then thread t computes the bonds of its particles, else an even share of the bond list).
+  ThreadSplit split_;
+  bool bonds_by_first_ = false;
 
   // Blow-up detection (first offending pair found in the pair pass).
   mutable int blow_i_ = -1, blow_j_ = -1;
