@@ -256,9 +256,13 @@ Figures TimeRun(const std::string& name, bpm::Simulation* sim, long long steps, 
       1e9 / f.psps, builds, builds1 - builds0, sim->contact_count(), sim->neighbor_pairs(),
       sim->broken_bond_count(), CentreZ(*sim), sim->kinetic_energy());
   const bpm::ThreadSplit& split = sim->thread_split();
-  if (split.threads() > 1) {  // where the threads' time went (ThreadSplit's timers)
+  if (split.threads() >= 1) {  // where the threads' time went (ThreadSplit's timers)
     std::printf("  threads' work in the step's passes (s):");
     for (double b : split.total_busy()) std::printf(" %.3f", b);
+    for (int p = 0; p < bpm::ThreadSplit::kPhases; ++p) {
+      std::printf("  %s", bpm::ThreadSplit::PhaseName(p));
+      for (double b : split.total_busy(static_cast<bpm::ThreadSplit::Phase>(p))) std::printf(" %.3f", b);
+    }
     std::printf("  split at");
     for (int t = 1; t < split.threads(); ++t) std::printf(" %d", split.begin(t));
     std::printf(" of %d\n", split.particles());

@@ -199,13 +199,13 @@ void Simulation::Step() {
   double dmax2 = 0.0;
   if (Parallel()) {
     // Each thread its own particles (thread_split.h); the max does not depend on the split.
-    const int team = split_.threads(), split_n = split_.particles();
+    const RegionShape before = ShapeBeforeRegion();
 #pragma omp parallel reduction(max : dmax2)
     {
-      const int t = OwnThread(team, split_n, n);
+      const int t = OwnThread(before, n);
       const double t0 = omp_get_wtime();
       for (int i = split_.begin(t); i < split_.end(t); ++i) dmax2 = std::max(dmax2, kick_drift(i));
-      split_.AddBusy(t, omp_get_wtime() - t0);
+      split_.AddBusy(t, ThreadSplit::kKick, omp_get_wtime() - t0);
     }
   } else {
     for (int i = 0; i < n; ++i) dmax2 = std::max(dmax2, kick_drift(i));
@@ -235,12 +235,15 @@ void Simulation::RunUntil(double t_end, const std::function<bool(const Simulatio
   }
 }
 
-int Simulation::OwnThread(int team, int split_n, int n) {
+int Simulation::OwnThread(const RegionShape& before, int n) {
   const int threads = omp_get_num_threads();
-  if (threads != team || split_n != n) {
+  if (threads != before.team || before.split_n != n || before.lists < threads) {
 #pragma omp single
-    split_.Reset(threads, n);
-    // (the single's barrier: every thread sees the new split)
+    {
+      if (split_.threads() != threads || split_.particles() != n) split_.Reset(threads, n);
+      if (static_cast<int>(thread_lists_.size()) < threads) thread_lists_.resize(threads);
+    }
+    // (the single's barrier: every thread sees the new split and lists)
   }
   return omp_get_thread_num();
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "bond_model/error.h"
@@ -29,15 +30,15 @@ int Simulation::ForcePass(double dt, bool kick) {
     bond_tj_.assign(nb, Vec3::Zero());
   }
   if (static_cast<int>(bond_sec_.size()) != nb) bond_sec_.assign(nb, BondSection(0.0));
-  // Failures of this step, per bond (kept between steps: no allocation in the step loop).
+  // Failures of this step, per bond (kept between steps: no allocation in the step loop). The
+  // flags are all 0 between steps: the thread that finds one set clears it.
   bond_failed_.resize(nb);
-  bond_broke_.assign(nb, 0);
+  if (static_cast<int>(bond_broke_.size()) != nb) bond_broke_.assign(nb, 0);
   if (static_cast<int>(wall_nslots_.size()) != n) {
     wall_slots_.resize(static_cast<std::size_t>(n) * kWallSlots);
     wall_nslots_.resize(n, 0);
   }
   wall_f_.resize(n);  // zeroed per particle by the wall pass
-  if (watch_ && kick) watch_out_.resize(n);  // set per particle by the gather
   wall_t_.resize(n);
   // Wall poses at this time, once per step.
   const int nw = static_cast<int>(walls_.size());
@@ -66,38 +67,51 @@ int Simulation::ForcePass(double dt, bool kick) {
   // each into its own slots (no barrier between them); after one barrier, every thread sees the
   // same blow-up state and gathers its own particles' slots. The time each thread works (not
   // the time it waits at the barrier) moves the split towards equal work.
-  const int team = split_.threads(), split_n = split_.particles();
+  const RegionShape before = ShapeBeforeRegion();
   auto body = [&] {
-    const int t = OwnThread(team, split_n, n);
+    const int t = OwnThread(before, n);
+    ThreadLists& mine = thread_lists_[t];
     const int lo = split_.begin(t), hi = split_.end(t);
     double t0 = omp_get_wtime();
     ComputePairForces(dt, lo, hi);
     int b0, b1;
     OwnBonds(t, &b0, &b1);
     ComputeBondForces(dt, b0, b1);
-    ComputeWallForces(dt, lo, hi);
-    double busy = omp_get_wtime() - t0;
+    // The bonds that broke, from their flags (memchr: the flags are almost always all 0).
+    mine.broke.clear();
+    for (int b = b0; b < b1;) {
+      const void* hit = std::memchr(bond_broke_.data() + b, 1, static_cast<std::size_t>(b1 - b));
+      if (!hit) break;
+      const int k = static_cast<int>(static_cast<const std::uint8_t*>(hit) - bond_broke_.data());
+      mine.broke.push_back(k);
+      bond_broke_[k] = 0;
+      b = k + 1;
+    }
+    ComputeWallForces(dt, lo, hi, &mine.wall_touch);
+    split_.AddBusy(t, ThreadSplit::kForces, omp_get_wtime() - t0);
 #pragma omp barrier
     t0 = omp_get_wtime();
-    GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, lo, hi, &bad);
-    busy += omp_get_wtime() - t0;
-    split_.AddBusy(t, busy);
+    GatherForces(kick && blow_i_ < 0 && !wall_overflow_, dt, lo, hi, &mine.watched, &bad);
+    split_.AddBusy(t, ThreadSplit::kGather, omp_get_wtime() - t0);
   };
   // Always a region of its own (of one thread when serial), also when Step is called from inside
   // a caller's parallel loop (calibration runs several simulations at once): the team is then one
   // thread, and OwnThread gives it every particle.
 #pragma omp parallel if (Parallel())
   body();
-  for (int b = 0; b < nb; ++b)
-    if (bond_broke_[b]) {
+  // The threads' lists, in thread order: ascending bond and particle order, as one loop over
+  // every bond and particle would find them.
+  const int team = split_.threads();
+  for (int t = 0; t < team; ++t)
+    for (int b : thread_lists_[t].broke) {
       const BondOutput& f = bond_failed_[b];
       breakage_.push_back({time_, b, bonds_[b].i, bonds_[b].j, f.contact_point, f.failure,
                            f.sigma, f.tau});
     }
   // Wall loads, summed in particle order.
   for (auto& l : wall_loads_) l = WallLoad{};
-  if (nw > 0)
-    for (int i = 0; i < n; ++i)
+  for (int t = 0; t < team; ++t)
+    for (int i : thread_lists_[t].wall_touch)
       for (int s = 0; s < wall_nslots_[i]; ++s) {
         const WallSlot& slot = wall_slots_[static_cast<std::size_t>(i) * kWallSlots + s];
         wall_loads_[slot.wall].force += slot.force_on_wall;
@@ -105,8 +119,9 @@ int Simulation::ForcePass(double dt, bool kick) {
       }
   if (watch_ && kick) {
     watched_.clear();
-    for (int i = 0; i < n; ++i)
-      if (watch_out_[i]) watched_.push_back(i);
+    for (int t = 0; t < team; ++t)
+      watched_.insert(watched_.end(), thread_lists_[t].watched.begin(),
+                      thread_lists_[t].watched.end());
   }
   if (wall_overflow_)
     ThrowSimulation("a particle touches more than 8 wall features at t = " +
@@ -259,7 +274,8 @@ AxisPlane AxisPlaneOf(const Pose& q) {
 
 }  // namespace
 
-void Simulation::ComputeWallForces(double dt, int lo, int hi) {
+void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* touched) {
+  touched->clear();
   const int nw = static_cast<int>(walls_.size());
   const WallPose* pose = wall_pose_.data();
   const int* planes = plane_walls_.data();
@@ -393,6 +409,7 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi) {
     }
     for (int a = 0; a < nfresh; ++a) slots[a] = fresh[a];
     wall_nslots_[i] = static_cast<std::uint8_t>(nfresh);
+    if (nfresh > 0) touched->push_back(i);
   }
 }
 
@@ -404,7 +421,9 @@ Vec3 Simulation::WallPose::VelocityAt(const Vec3& x) const {
   return v;
 }
 
-void Simulation::GatherForces(bool kick, double dt, int begin, int end, int* bad) {
+void Simulation::GatherForces(bool kick, double dt, int begin, int end, std::vector<int>* watched,
+                              int* bad) {
+  watched->clear();
   const Vec3 g = options_.gravity;
   const bool bonded = !bond_adj_start_.empty();
   // Fewer than 1 in 5 pairs in contact (contacts_ is complete: the pair pass added to it before
@@ -417,14 +436,13 @@ void Simulation::GatherForces(bool kick, double dt, int begin, int end, int* bad
     if (!p_.active[i]) {
       p_.f[i].setZero();
       p_.tq[i].setZero();
-      if (watch) watch_out_[i] = 0;
       continue;
     }
     if (watch) {  // the position of this step (the drift is done); NaN compares false
       const Vec3& x = p_.x[i];
       const bool inside = x.x() > lo.x() && x.x() < hi.x() && x.y() > lo.y() && x.y() < hi.y() &&
                           x.z() > lo.z() && x.z() < hi.z();
-      watch_out_[i] = inside ? 0 : 1;
+      if (!inside) watched->push_back(i);
     }
     Vec3 f = p_.mass[i] * g + wall_f_[i];
     Vec3 t = wall_t_[i];

@@ -1,5 +1,7 @@
 // Neighbour search: a Verlet list with a skin, rebuilt from a cell grid when any sphere (or wall
 // point) has moved far enough to bring a new pair within contact. Cost O(N) per build.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -116,6 +118,7 @@ bool Simulation::NeedRebuild(double dmax2) const {
 }
 
 void Simulation::BuildNeighbors() {
+  const double start = omp_get_wtime();
   const int n = p_.size();
   if (mesh_index_.size() != walls_.size() || builds_ == 0) BuildMeshIndex();
   CellGrid grid;
@@ -244,6 +247,7 @@ void Simulation::BuildNeighbors() {
   x_at_build_ = p_.x;
   wall_time_at_build_ = time_;
   ++builds_;
+  build_seconds_ += omp_get_wtime() - start;
 }
 
 }  // namespace bpm

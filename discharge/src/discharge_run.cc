@@ -135,6 +135,15 @@ void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s) {
 
 }  // namespace
 
+namespace {
+// {"kick": [thread 0, thread 1, ...], "forces": [...], "gather": [...]}
+nlohmann::json ThreadWorkJson(const std::vector<std::vector<double>>& work) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t p = 0; p < work.size(); ++p) j[ThreadSplit::PhaseName(static_cast<int>(p))] = work[p];
+  return j;
+}
+}  // namespace
+
 nlohmann::json DischargeSummary::ToJson() const {
   return {{"cv_percent", Finite(cv_percent)},
           {"cv_defined", std::isfinite(cv_percent)},
@@ -166,7 +175,12 @@ nlohmann::json DischargeSummary::ToJson() const {
                          {"recommended_s", time_step.recommended},
                          {"dt_over_recommended", time_step.recommended > 0 ? dt / time_step.recommended : NAN}}},
           {"warnings", warnings},
-          {"wall_seconds", wall_seconds}};
+          {"wall_seconds", wall_seconds},
+          // Where the wall time went (wall-clock figures: they differ from run to run).
+          {"timing",
+           {{"thread_work_seconds", ThreadWorkJson(thread_work_seconds)},
+            {"neighbor_builds", neighbor_builds},
+            {"neighbor_build_seconds", neighbor_build_seconds}}}};
 }
 
 std::string DischargeSummary::BriefReport() const {
@@ -367,6 +381,11 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   s.mean_wheel_torque = s.steps > 0 ? torque_sum / s.steps : 0.0;
   s.census = Census(sc, state);
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.neighbor_builds = sim.neighbor_builds();
+  s.neighbor_build_seconds = sim.neighbor_build_seconds();
+  for (int p = 0; p < ThreadSplit::kPhases; ++p)
+    s.thread_work_seconds.push_back(
+        sim.thread_split().total_busy(static_cast<ThreadSplit::Phase>(p)));
   if (writer) writer->Finish(sim, {{"discharge", s.ToJson()}});
   if (!o.out_dir.empty()) WriteOutputs(o, s);
   return s;

@@ -2,8 +2,9 @@
 // its first checkpoint and resumed with --resume ends with the same output files, byte for byte,
 // as the uninterrupted run. Excluded, and only these: summary.json's wall_time_s and
 // particle_steps_per_second (simulate), wall_time_s (compress, discharge; and discharge's copy
-// of its metrics, discharge/wall_seconds) and metrics.json's wall_seconds (discharge), which are
-// wall-clock measurements, and manifest.json's created_utc (the clock time of the start).
+// of its metrics, discharge/wall_seconds and discharge/timing) and metrics.json's wall_seconds
+// and timing (discharge: where the wall time went), which are wall-clock measurements, and
+// manifest.json's created_utc (the clock time of the start).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -136,8 +137,9 @@ TEST(CheckpointDischarge, KilledAndResumedRunWritesTheSameFilesAsAnUninterrupted
       "--output-interval 0.002 --threads 1 --seed 5 --out out --checkpoint-every 1000";
   KillResumeAndCompare("discharge", args, args + " --resume out/checkpoint", "out",
                        CopyBlockAndBonds,
-                       {{"summary.json", {"wall_time_s", "discharge/wall_seconds"}},
-                        {"metrics.json", {"wall_seconds"}},
+                       {{"summary.json",
+                         {"wall_time_s", "discharge/wall_seconds", "discharge/timing"}},
+                        {"metrics.json", {"wall_seconds", "timing"}},
                         {"manifest.json", {"created_utc"}}});
 }
 

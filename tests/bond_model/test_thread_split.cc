@@ -67,12 +67,12 @@ TEST(ThreadSplit, MovesTheBoundsOnlyAfterKStepsAndBeyondTheTolerance) {
   ThreadSplit s;
   s.Reset(2, 1000);
   for (int k = 0; k < ThreadSplit::kStepsPerRebalance - 1; ++k) {
-    s.AddBusy(0, 3.0);
-    s.AddBusy(1, 1.0);
+    s.AddBusy(0, ThreadSplit::kForces, 3.0);
+    s.AddBusy(1, ThreadSplit::kForces, 1.0);
     EXPECT_FALSE(s.EndStep()) << "moved after " << k + 1 << " steps";
   }
-  s.AddBusy(0, 3.0);
-  s.AddBusy(1, 1.0);
+  s.AddBusy(0, ThreadSplit::kForces, 3.0);
+  s.AddBusy(1, ThreadSplit::kForces, 1.0);
   EXPECT_TRUE(s.EndStep());
   // Half way (kDamping) from 500 to 333.3.
   EXPECT_EQ(s.begin(1), 417);
@@ -80,8 +80,8 @@ TEST(ThreadSplit, MovesTheBoundsOnlyAfterKStepsAndBeyondTheTolerance) {
   EXPECT_DOUBLE_EQ(s.total_busy()[0], 3.0 * ThreadSplit::kStepsPerRebalance);
   // Work within the tolerance: no move.
   for (int k = 0; k < ThreadSplit::kStepsPerRebalance; ++k) {
-    s.AddBusy(0, 1.0);
-    s.AddBusy(1, 1.0 + 0.5 * ThreadSplit::kTolerance);
+    s.AddBusy(0, ThreadSplit::kForces, 1.0);
+    s.AddBusy(1, ThreadSplit::kForces, 1.0 + 0.5 * ThreadSplit::kTolerance);
   }
   EXPECT_EQ(s.begin(1), 417);
 }
@@ -91,8 +91,8 @@ TEST(ThreadSplit, StaysPutWhenNotAdaptive) {
   s.Reset(2, 1000);
   s.set_adaptive(false);
   for (int k = 0; k < 4 * ThreadSplit::kStepsPerRebalance; ++k) {
-    s.AddBusy(0, 3.0);
-    s.AddBusy(1, 1.0);
+    s.AddBusy(0, ThreadSplit::kForces, 3.0);
+    s.AddBusy(1, ThreadSplit::kForces, 1.0);
     EXPECT_FALSE(s.EndStep());
   }
   EXPECT_EQ(s.begin(1), 500);

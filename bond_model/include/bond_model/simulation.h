@@ -100,6 +100,7 @@ class Simulation {
   double kinetic_energy() const;      // J, translational + rotational
   double bond_energy() const;         // J, elastic energy stored in intact bonds
   long long neighbor_builds() const { return builds_; }
+  double neighbor_build_seconds() const { return build_seconds_; }  // wall time in the builds
   TimeStepReport TimeStepLimits(double reference_speed = 1.0) const;
   // Number of particle-particle pairs in the neighbour list (for diagnostics).
   std::size_t neighbor_pairs() const { return pair_i_.size(); }
@@ -142,15 +143,23 @@ class Simulation {
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
   void ComputePairForces(double dt, int lo, int hi);  // the pairs of particles [lo, hi)
   void ComputeBondForces(double dt, int b0, int b1);  // bonds [b0, b1)
-  void ComputeWallForces(double dt, int lo, int hi);
+  void ComputeWallForces(double dt, int lo, int hi, std::vector<int>* touched);
   void BuildMeshIndex();
-  void GatherForces(bool kick, double dt, int begin, int end, int* bad);  // kick: second half kick + finite check
+  void GatherForces(bool kick, double dt, int begin, int end, std::vector<int>* watched, int* bad);  // kick: second half kick + finite check
   int ForcePass(double dt_increment, bool kick);     // one parallel region; returns bad or -1
   void CheckOverlap(int i, int j, double overlap) const;
+  // What a parallel region needs from before it: the split's team and particle count and the
+  // number of per-thread lists, read before the region so that every thread of it sees the same.
+  struct RegionShape {
+    int team, split_n, lists;
+  };
+  RegionShape ShapeBeforeRegion() const {
+    return {split_.threads(), split_.particles(), static_cast<int>(thread_lists_.size())};
+  }
   // Inside a parallel region, by every thread of the team: the split reset for this team and
-  // these n particles where it was made for another (`team`, `split_n`: the split's, read
-  // before the region, so that every thread takes the same branch); returns the thread's index.
-  int OwnThread(int team, int split_n, int n);
+  // these n particles where it was made for another, and a per-thread list for every thread
+  // (one thread does it, the others wait); returns the thread's index.
+  int OwnThread(const RegionShape& before, int n);
   void OwnBonds(int t, int* begin, int* end) const;  // the bonds thread t computes
   [[noreturn]] void BlowUp(int i, const std::string& what) const;
 
@@ -164,6 +173,7 @@ class Simulation {
   double time_ = 0.0;
   long long steps_ = 0;
   long long builds_ = 0;
+  double build_seconds_ = 0.0;
   bool prepared_ = false;
   bool bonds_formed_ = false;
   int contacts_ = 0;
@@ -219,16 +229,22 @@ class Simulation {
   std::vector<std::shared_ptr<MeshIndex>> mesh_index_;  // per wall (null for planes)
   double wall_reach_speed_ = 0.0;  // m/s, fastest wall-point speed (for the rebuild test)
 
-  // SetWatchBox: the box, whether one is set, and per sphere whether it was outside (this step).
+  // SetWatchBox: the box, whether one is set, and the spheres outside it (this step).
   bool watch_ = false;
   Vec3 watch_lo_ = Vec3::Zero(), watch_hi_ = Vec3::Zero();
-  std::vector<std::uint8_t> watch_out_;
   std::vector<int> watched_;
 
   // The threads' ownership of the particles, and whether bonds_ is sorted by its first sphere
   // (then thread t computes the bonds of its particles, else an even share of the bond list).
   ThreadSplit split_;
   bool bonds_by_first_ = false;
+  // What each thread found in its share of a step, in ascending order, for the serial code after
+  // the region: the bonds that broke, the particles that touch a wall, the particles outside the
+  // watch box. Read in thread order, the lists are in ascending order as a whole.
+  struct alignas(64) ThreadLists {
+    std::vector<int> broke, wall_touch, watched;
+  };
+  std::vector<ThreadLists> thread_lists_;
 
   // Blow-up detection (first offending pair found in the pair pass).
   mutable int blow_i_ = -1, blow_j_ = -1;

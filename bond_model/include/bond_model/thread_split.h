@@ -22,6 +22,16 @@ namespace bpm {
 std::vector<int> BalancedBounds(const std::vector<int>& bounds, const std::vector<double>& busy,
                                 double damping);
 
+// The work that range t of `candidate` would take, for the work `busy` measured on `bounds`
+// (taken as spread evenly within each of its ranges, as in BalancedBounds).
+double WorkOfRange(const std::vector<int>& bounds, const std::vector<double>& busy, int lo, int hi);
+
+// The time a step's phases would take on `candidate`: the sum over the phases of the slowest
+// thread's work (the threads wait for each other at the end of every phase), each phase's work
+// modelled from `busy[phase]` measured on `bounds`.
+double StepTimeOn(const std::vector<int>& bounds, const std::vector<std::vector<double>>& busy,
+                  const std::vector<int>& candidate);
+
 class ThreadSplit {
  public:
   static constexpr int kStepsPerRebalance = 16;
@@ -37,11 +47,16 @@ class ThreadSplit {
   int end(int t) const { return bounds_[t + 1]; }
   const std::vector<int>& bounds() const { return bounds_; }
 
-  // Thread t adds the seconds it worked in this step (each thread its own slot).
-  void AddBusy(int t, double seconds) { busy_[t].seconds += seconds; }
+  // The parts of a step between two waits for the other threads: the kick and drift (its own
+  // parallel region), the pairs, bonds and walls, then (after a barrier) the gather.
+  enum Phase { kKick = 0, kForces = 1, kGather = 2, kPhases = 3 };
+  static const char* PhaseName(int phase);
+  // Thread t adds the seconds it worked in a phase of this step (each thread its own slot).
+  void AddBusy(int t, Phase phase, double seconds) { busy_[t].seconds[phase] += seconds; }
   // Called between steps by one thread: counts the step and, every kStepsPerRebalance steps,
-  // moves the bounds (BalancedBounds with kDamping) unless the work is already within
-  // kTolerance of even. Returns whether the bounds moved.
+  // moves the bounds kDamping of the way to the best of the bounds that balance one phase or
+  // the sum of the phases (the one with the least StepTimeOn), unless that would save less than
+  // kTolerance of the measured step. Returns whether the bounds moved.
   bool EndStep();
   // Off: the bounds stay where they are (even after Reset; for comparisons: the results are the
   // same either way).
@@ -50,17 +65,19 @@ class ThreadSplit {
   // that check that the results do not depend on the split. Throws InputError otherwise.
   void Fix(std::vector<int> bounds);
   bool adaptive() const { return adaptive_; }
-  // Seconds each thread worked over the whole run, and the steps counted (for reports).
-  const std::vector<double>& total_busy() const { return total_; }
+  // Seconds each thread worked over the whole run (in all phases, or in one), and the steps
+  // counted (for reports).
+  std::vector<double> total_busy() const;
+  std::vector<double> total_busy(Phase phase) const;
   long long steps() const { return steps_; }
 
  private:
   struct alignas(64) Slot {  // one cache line per thread: no false sharing of the timers
-    double seconds = 0.0;
+    double seconds[kPhases] = {};
   };
   std::vector<int> bounds_;
   std::vector<Slot> busy_;
-  std::vector<double> total_;
+  std::vector<Slot> total_;
   int since_ = 0;
   long long steps_ = 0;
   bool adaptive_ = true;
