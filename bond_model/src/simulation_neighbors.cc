@@ -124,83 +124,82 @@ void Simulation::BuildNeighbors() {
   CellGrid grid;
   grid.Build(p_.x, p_.active, 2.0 * max_radius_ + skin_);
 
-  // Keep the old list to carry contact histories over.
-  std::vector<int> old_start = std::move(pair_start_), old_j = std::move(pair_j_);
-  std::vector<ContactHistory> old_hist = std::move(pair_hist_);
-  std::vector<std::uint8_t> old_touch = std::move(pair_touch_);
-  const bool have_old = static_cast<int>(old_start.size()) == n + 1;
+  // Keep the old list to carry contact histories over (swapped into buffers kept between builds,
+  // so that a build reuses their memory instead of allocating and faulting in new pages).
+  old_start_.swap(pair_start_);
+  old_j_.swap(pair_j_);
+  old_hist_.swap(pair_hist_);
+  old_touch_.swap(pair_touch_);
+  const bool have_old = static_cast<int>(old_start_.size()) == n + 1;
 
-  // Pass 1: count pairs per particle; pass 2: fill. Both in particle order: deterministic.
-  std::vector<int> count(n + 1, 0);
-  auto visit = [&](int i, auto&& emit) {
-    const Vec3 xi = p_.x[i];
-    const double ri = p_.radius[i];
-    grid.ForEachNear(xi, [&](int j) {
-      if (j <= i) return;
-      if (p_.fixed[i] && p_.fixed[j]) return;
-      const double cut = ri + p_.radius[j] + skin_;
-      if ((p_.x[j] - xi).squaredNorm() < cut * cut) emit(j);
-    });
-  };
-#pragma omp parallel for if (Parallel()) schedule(dynamic, 64)
-  for (int i = 0; i < n; ++i) {
-    if (!p_.active[i]) continue;
-    int c = 0;
-    visit(i, [&](int) { ++c; });
-    count[i + 1] = c;
+  // Pass 1, chunks of kBuildChunk particles over the threads: each particle's partners j > i,
+  // ascending, into its chunk's buffer (so the grid is searched once). Pass 2 copies them into
+  // the list in particle order, with the old list's history. Both deterministic.
+  constexpr int kBuildChunk = 64;
+  const int nchunks = (n + kBuildChunk - 1) / kBuildChunk;
+  if (static_cast<int>(build_chunks_.size()) < nchunks) build_chunks_.resize(nchunks);
+  std::vector<int>& count = build_count_;
+  count.assign(n + 1, 0);
+#pragma omp parallel for if (Parallel()) schedule(dynamic, 1)
+  for (int c = 0; c < nchunks; ++c) {
+    std::vector<int>& buf = build_chunks_[c];
+    buf.clear();
+    for (int i = c * kBuildChunk; i < std::min(n, (c + 1) * kBuildChunk); ++i) {
+      if (!p_.active[i]) continue;
+      const std::size_t first = buf.size();
+      const Vec3 xi = p_.x[i];
+      const double ri = p_.radius[i];
+      const bool fixed_i = p_.fixed[i];
+      grid.ForEachNear(xi, [&](int j) {
+        if (j <= i) return;
+        if (fixed_i && p_.fixed[j]) return;
+        const double cut = ri + p_.radius[j] + skin_;
+        if ((p_.x[j] - xi).squaredNorm() < cut * cut) buf.push_back(j);
+      });
+      // Ascending j, so that the list does not depend on the cell layout.
+      std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
+      count[i + 1] = static_cast<int>(buf.size() - first);
+    }
   }
   for (int i = 0; i < n; ++i) count[i + 1] += count[i];
   const int np = count[n];
   pair_start_ = count;
-  pair_i_.assign(np, 0);
-  pair_j_.assign(np, 0);
-  pair_hist_.assign(np, ContactHistory{});
-  pair_touch_.assign(np, 0);
-#pragma omp parallel for if (Parallel()) schedule(dynamic, 64)
-  for (int i = 0; i < n; ++i) {
-    if (!p_.active[i]) continue;
-    int k = pair_start_[i];
-    visit(i, [&](int j) {
-      pair_i_[k] = i;
-      pair_j_[k] = j;
-      // Within a cell grid the j order may differ from the old list; search the old i-list.
-      if (have_old)
-        for (int q = old_start[i]; q < old_start[i + 1]; ++q)
-          if (old_j[q] == j) {
-            pair_hist_[k] = old_hist[q];
-            pair_touch_[k] = old_touch[q];
-            break;
-          }
-      ++k;
-    });
-    // Sort this particle's pairs by j so that the list does not depend on the cell layout.
-    const int b = pair_start_[i], e = pair_start_[i + 1];
-    std::vector<int> order(e - b);
-    for (int q = 0; q < e - b; ++q) order[q] = b + q;
-    std::sort(order.begin(), order.end(), [&](int a, int c) { return pair_j_[a] < pair_j_[c]; });
-    std::vector<int> js(e - b);
-    std::vector<ContactHistory> hs(e - b);
-    std::vector<std::uint8_t> ts(e - b);
-    for (int q = 0; q < e - b; ++q) {
-      js[q] = pair_j_[order[q]];
-      hs[q] = pair_hist_[order[q]];
-      ts[q] = pair_touch_[order[q]];
-    }
-    for (int q = 0; q < e - b; ++q) {
-      pair_j_[b + q] = js[q];
-      pair_hist_[b + q] = hs[q];
-      pair_touch_[b + q] = ts[q];
-    }
-  }
-  pair_out_.assign(np, PairOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
-  // Effective radius and mass of each pair (the same expressions the pair pass had per step).
+  pair_i_.resize(np);
+  pair_j_.resize(np);
+  pair_hist_.resize(np);
+  pair_touch_.resize(np);
+  pair_out_.resize(np);
   pair_rstar_.resize(np);
   pair_mstar_.resize(np);
-  for (int k = 0; k < np; ++k) {
-    const int i = pair_i_[k], j = pair_j_[k];
-    const double rsum = p_.radius[i] + p_.radius[j];
-    pair_rstar_[k] = p_.radius[i] * p_.radius[j] / rsum;
-    pair_mstar_[k] = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+#pragma omp parallel for if (Parallel()) schedule(dynamic, 1)
+  for (int c = 0; c < nchunks; ++c) {
+    const std::vector<int>& buf = build_chunks_[c];
+    const int i0 = c * kBuildChunk, i1 = std::min(n, (c + 1) * kBuildChunk);
+    int k = pair_start_[i0];
+    for (std::size_t q = 0; q < buf.size(); ++q, ++k) pair_j_[k] = buf[q];
+    for (int i = i0; i < i1; ++i) {
+      const int b = pair_start_[i], e = pair_start_[i + 1];
+      int o = have_old ? old_start_[i] : 0;
+      const int oe = have_old ? old_start_[i + 1] : 0;
+      for (int k2 = b; k2 < e; ++k2) {
+        const int j = pair_j_[k2];
+        pair_i_[k2] = i;
+        // Both lists ascending in j: one merge walk finds the old pair (i, j), if any.
+        while (o < oe && old_j_[o] < j) ++o;
+        if (o < oe && old_j_[o] == j) {
+          pair_hist_[k2] = old_hist_[o];
+          pair_touch_[k2] = old_touch_[o];
+        } else {
+          pair_hist_[k2] = ContactHistory{};
+          pair_touch_[k2] = 0;
+        }
+        pair_out_[k2] = PairOut{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+        // Effective radius and mass of the pair (the same expressions the pair pass had per step).
+        const double rsum = p_.radius[i] + p_.radius[j];
+        pair_rstar_[k2] = p_.radius[i] * p_.radius[j] / rsum;
+        pair_mstar_[k2] = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+      }
+    }
   }
 
   // Per-particle adjacency of the pairs where the particle is the second body, ascending (its own
@@ -212,37 +211,48 @@ void Simulation::BuildNeighbors() {
   std::vector<int> fill(adj_start_.begin(), adj_start_.end() - 1);
   for (int k = 0; k < np; ++k) adj_[fill[pair_j_[k]]++] = k;
 
-  // Mesh triangle candidates per particle (body-frame queries).
-  std::vector<int> tcount(n + 1, 0);
-  std::vector<std::vector<std::pair<int, int>>> local(n);
+  // Mesh triangle candidates per particle (body-frame queries), into the chunks' buffers as the
+  // pairs were, then copied in particle order.
+  tri_start_.assign(n + 1, 0);
+  bool any_mesh = false;
+  for (const auto& index : mesh_index_) any_mesh = any_mesh || index != nullptr;
+  if (static_cast<int>(build_tri_chunks_.size()) < nchunks) build_tri_chunks_.resize(nchunks);
+  if (any_mesh) {
 #pragma omp parallel if (Parallel())
-  {
-    std::vector<int> cand;
-#pragma omp for schedule(dynamic, 64)
-    for (int i = 0; i < n; ++i) {
-      local[i].clear();
-      if (!p_.active[i] || p_.fixed[i]) continue;
-      const double reach = p_.radius[i] + skin_;
-      for (std::size_t w = 0; w < walls_.size(); ++w) {
-        if (!mesh_index_[w]) continue;
-        const Wall& wall = walls_[w];
-        const Vec3 xb = wall.ToBody(p_.x[i], time_);
-        mesh_index_[w]->Query(xb, reach, &cand);
-        for (int t : cand) {
-          const TriMesh& m = *wall.mesh;
-          const ClosestPoint cp = ClosestPointOnTriangle(xb, m.Vertex(t, 0), m.Vertex(t, 1),
-                                                         m.Vertex(t, 2));
-          if ((cp.point - xb).squaredNorm() < reach * reach)
-            local[i].emplace_back(static_cast<int>(w), t);
+    {
+      std::vector<int> cand;
+#pragma omp for schedule(dynamic, 1)
+      for (int c = 0; c < nchunks; ++c) {
+        auto& buf = build_tri_chunks_[c];
+        buf.clear();
+        for (int i = c * kBuildChunk; i < std::min(n, (c + 1) * kBuildChunk); ++i) {
+          if (!p_.active[i] || p_.fixed[i]) continue;
+          const std::size_t first = buf.size();
+          const double reach = p_.radius[i] + skin_;
+          for (std::size_t w = 0; w < walls_.size(); ++w) {
+            if (!mesh_index_[w]) continue;
+            const Wall& wall = walls_[w];
+            const Vec3 xb = wall.ToBody(p_.x[i], time_);
+            mesh_index_[w]->Query(xb, reach, &cand);
+            for (int t : cand) {
+              const TriMesh& m = *wall.mesh;
+              const ClosestPoint cp = ClosestPointOnTriangle(xb, m.Vertex(t, 0), m.Vertex(t, 1),
+                                                             m.Vertex(t, 2));
+              if ((cp.point - xb).squaredNorm() < reach * reach)
+                buf.emplace_back(static_cast<int>(w), t);
+            }
+          }
+          tri_start_[i + 1] = static_cast<int>(buf.size() - first);
         }
       }
-      tcount[i + 1] = static_cast<int>(local[i].size());
     }
   }
-  for (int i = 0; i < n; ++i) tcount[i + 1] += tcount[i];
-  tri_start_ = tcount;
-  tri_.resize(tcount[n]);
-  for (int i = 0; i < n; ++i) std::copy(local[i].begin(), local[i].end(), tri_.begin() + tri_start_[i]);
+  for (int i = 0; i < n; ++i) tri_start_[i + 1] += tri_start_[i];
+  tri_.resize(tri_start_[n]);
+  if (any_mesh)
+    for (int c = 0; c < nchunks; ++c)
+      std::copy(build_tri_chunks_[c].begin(), build_tri_chunks_[c].end(),
+                tri_.begin() + tri_start_[std::min(n, c * kBuildChunk)]);
 
   x_at_build_ = p_.x;
   wall_time_at_build_ = time_;

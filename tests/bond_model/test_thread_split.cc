@@ -53,6 +53,43 @@ TEST(BalancedBounds, KeepsTheBoundsInOrder) {
   EXPECT_EQ(out, (std::vector<int>{0, 23, 27, 30}));
 }
 
+TEST(WorkOfRange, SpreadsEachRangesWorkEvenlyOverItsParticles) {
+  // Range 0 [0, 50) took 3, range 1 [50, 100) took 1: [20, 70) holds 30/50 of 3 and 20/50 of 1.
+  EXPECT_DOUBLE_EQ(WorkOfRange({0, 50, 100}, {3.0, 1.0}, 20, 70), 1.8 + 0.4);
+  EXPECT_DOUBLE_EQ(WorkOfRange({0, 50, 100}, {3.0, 1.0}, 0, 100), 4.0);
+  EXPECT_DOUBLE_EQ(WorkOfRange({0, 50, 100}, {3.0, 1.0}, 60, 60), 0.0);
+  // A range of no particles holds its work at its bound.
+  EXPECT_DOUBLE_EQ(WorkOfRange({0, 0, 100}, {0.1, 1.0}, 0, 50), 0.1 + 0.5);
+  EXPECT_DOUBLE_EQ(WorkOfRange({0, 0, 100}, {0.1, 1.0}, 1, 50), 0.49);
+}
+
+TEST(StepTimeOn, SumsTheSlowestThreadOfEachPhase) {
+  // Forces 3 | 1 and gather 1 | 3 on [0, 50) | [50, 100): now max 3 + max 3 = 6.
+  const std::vector<int> b = {0, 50, 100};
+  const std::vector<std::vector<double>> busy = {{3.0, 1.0}, {1.0, 3.0}};
+  EXPECT_DOUBLE_EQ(StepTimeOn(b, busy, b), 6.0);
+  // At 33: forces 3 x 33/50 = 1.98 | 3 x 17/50 + 1 = 2.02; gather 0.66 | 0.34 + 3 = 3.34.
+  EXPECT_DOUBLE_EQ(StepTimeOn(b, busy, {0, 33, 100}), 2.02 + 3.34);
+}
+
+TEST(ThreadSplit, MovesTowardsTheSplitWithTheLeastStepTimeOverThePhases) {
+  // The phases above: balancing the sum leaves the bound at 50 (6); balancing the forces (33)
+  // or the gather (67) both give 5.36; the first of them found is kept: half way to 33.
+  ThreadSplit s;
+  s.Reset(2, 100);
+  for (int k = 0; k < ThreadSplit::kStepsPerRebalance; ++k) {
+    s.AddBusy(0, ThreadSplit::kForces, 3.0);
+    s.AddBusy(1, ThreadSplit::kForces, 1.0);
+    s.AddBusy(0, ThreadSplit::kGather, 1.0);
+    s.AddBusy(1, ThreadSplit::kGather, 3.0);
+  }
+  EXPECT_EQ(s.steps(), 0);
+  for (int k = 0; k < ThreadSplit::kStepsPerRebalance; ++k) s.EndStep();
+  EXPECT_EQ(s.begin(1), 42);  // lround(50 + 0.5 (33 - 50))
+  EXPECT_DOUBLE_EQ(s.total_busy(ThreadSplit::kGather)[1], 3.0 * ThreadSplit::kStepsPerRebalance);
+  EXPECT_DOUBLE_EQ(s.total_busy()[0], 4.0 * ThreadSplit::kStepsPerRebalance);
+}
+
 TEST(ThreadSplit, ResetSplitsTheParticlesEvenly) {
   ThreadSplit s;
   s.Reset(3, 10);

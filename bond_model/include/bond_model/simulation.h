@@ -192,6 +192,13 @@ class Simulation {
   std::vector<int> pair_start_;          // CSR by i into the pair arrays (size N+1)
   std::vector<int> adj_start_, adj_;     // per particle: the pairs where it is j, ascending
   std::vector<Vec3> x_at_build_;
+  // Buffers of the list build, kept between builds (their memory is reused): the previous list
+  // (for the contact histories), the counts, and per chunk of particles what the threads found.
+  std::vector<int> old_start_, old_j_, build_count_;
+  std::vector<ContactHistory> old_hist_;
+  std::vector<std::uint8_t> old_touch_;
+  std::vector<std::vector<int>> build_chunks_;
+  std::vector<std::vector<std::pair<int, int>>> build_tri_chunks_;
   double wall_time_at_build_ = 0.0;
 
   // Bonds: per-step results and per-particle adjacency.
