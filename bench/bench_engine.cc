@@ -255,8 +255,8 @@ Figures TimeRun(const std::string& name, bpm::Simulation* sim, long long steps, 
       name.c_str(), sim->particles().size(), threads, steps, f.seconds, f.cpu_seconds, f.psps,
       1e9 / f.psps, builds, builds1 - builds0, sim->contact_count(), sim->neighbor_pairs(),
       sim->broken_bond_count(), CentreZ(*sim), sim->kinetic_energy());
-  const bpm::ThreadSplit& split = sim->thread_split();
-  if (split.threads() >= 1) {  // where the threads' time went (ThreadSplit's timers)
+  {  // where the threads' time went (ThreadSplit's timers)
+    const bpm::ThreadSplit& split = sim->thread_split();
     std::printf("  threads' work in the step's passes (s):");
     for (double b : split.total_busy()) std::printf(" %.3f", b);
     for (int p = 0; p < bpm::ThreadSplit::kPhases; ++p) {

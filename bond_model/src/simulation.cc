@@ -203,8 +203,9 @@ void Simulation::Step() {
 #pragma omp parallel reduction(max : dmax2)
     {
       const int t = OwnThread(before, n);
+      const int lo = split_.begin(t), hi = split_.end(t);
       const double t0 = omp_get_wtime();
-      for (int i = split_.begin(t); i < split_.end(t); ++i) dmax2 = std::max(dmax2, kick_drift(i));
+      for (int i = lo; i < hi; ++i) dmax2 = std::max(dmax2, kick_drift(i));
       split_.AddBusy(t, ThreadSplit::kKick, omp_get_wtime() - t0);
     }
   } else {

@@ -76,17 +76,7 @@ int Simulation::ForcePass(double dt, bool kick) {
     ComputePairForces(dt, lo, hi);
     int b0, b1;
     OwnBonds(t, &b0, &b1);
-    ComputeBondForces(dt, b0, b1);
-    // The bonds that broke, from their flags (memchr: the flags are almost always all 0).
-    mine.broke.clear();
-    for (int b = b0; b < b1;) {
-      const void* hit = std::memchr(bond_broke_.data() + b, 1, static_cast<std::size_t>(b1 - b));
-      if (!hit) break;
-      const int k = static_cast<int>(static_cast<const std::uint8_t*>(hit) - bond_broke_.data());
-      mine.broke.push_back(k);
-      bond_broke_[k] = 0;
-      b = k + 1;
-    }
+    ComputeBondForces(dt, b0, b1, &mine.broke);
     ComputeWallForces(dt, lo, hi, &mine.wall_touch);
     split_.AddBusy(t, ThreadSplit::kForces, omp_get_wtime() - t0);
 #pragma omp barrier
@@ -204,15 +194,25 @@ void Simulation::ComputePairForces(double dt, int lo, int hi) {
   contacts_ += contacts;
 }
 
-void Simulation::ComputeBondForces(double dt, int b0, int b1) {
+void Simulation::ComputeBondForces(double dt, int b0, int b1, std::vector<int>* broke) {
   // The vectorised pass (bond_pass.h): bitwise UpdateBondInline on every bond, four or eight at a
   // time; bonds [b0, b1).
+  broke->clear();
   if (b0 >= b1) return;
   const bond_pass::Args a =
       BondPassArgs(options_.bonds, dt, bonds_, bond_sec_,
                    {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material},
                    {bond_f_, bond_ti_, bond_tj_, bond_broke_, bond_failed_});
   bond_pass::Run(a, b0, b1);
+  // The bonds that broke, from their flags (memchr: the flags are almost always all 0).
+  for (int b = b0; b < b1;) {
+    const void* hit = std::memchr(bond_broke_.data() + b, 1, static_cast<std::size_t>(b1 - b));
+    if (!hit) break;
+    const int k = static_cast<int>(static_cast<const std::uint8_t*>(hit) - bond_broke_.data());
+    broke->push_back(k);
+    bond_broke_[k] = 0;
+    b = k + 1;
+  }
 }
 
 namespace {

@@ -138,8 +138,8 @@ void Simulation::BuildNeighbors() {
   constexpr int kBuildChunk = 64;
   const int nchunks = (n + kBuildChunk - 1) / kBuildChunk;
   if (static_cast<int>(build_chunks_.size()) < nchunks) build_chunks_.resize(nchunks);
-  std::vector<int>& count = build_count_;
-  count.assign(n + 1, 0);
+  // pair_start_ (the buffer of the list before last, after the swap) first takes the counts.
+  pair_start_.assign(n + 1, 0);
 #pragma omp parallel for if (Parallel()) schedule(dynamic, 1)
   for (int c = 0; c < nchunks; ++c) {
     std::vector<int>& buf = build_chunks_[c];
@@ -158,12 +158,11 @@ void Simulation::BuildNeighbors() {
       });
       // Ascending j, so that the list does not depend on the cell layout.
       std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
-      count[i + 1] = static_cast<int>(buf.size() - first);
+      pair_start_[i + 1] = static_cast<int>(buf.size() - first);
     }
   }
-  for (int i = 0; i < n; ++i) count[i + 1] += count[i];
-  const int np = count[n];
-  pair_start_ = count;
+  for (int i = 0; i < n; ++i) pair_start_[i + 1] += pair_start_[i];
+  const int np = pair_start_[n];
   pair_i_.resize(np);
   pair_j_.resize(np);
   pair_hist_.resize(np);
@@ -216,8 +215,8 @@ void Simulation::BuildNeighbors() {
   tri_start_.assign(n + 1, 0);
   bool any_mesh = false;
   for (const auto& index : mesh_index_) any_mesh = any_mesh || index != nullptr;
-  if (static_cast<int>(build_tri_chunks_.size()) < nchunks) build_tri_chunks_.resize(nchunks);
   if (any_mesh) {
+    if (static_cast<int>(build_tri_chunks_.size()) < nchunks) build_tri_chunks_.resize(nchunks);
 #pragma omp parallel if (Parallel())
     {
       std::vector<int> cand;

@@ -7,6 +7,22 @@
 #include "bond_model/error.h"
 
 namespace bpm {
+namespace {
+
+// `from` moved `damping` of the way to `to` (bound by bound, rounded), kept non-decreasing
+// and within [0, from.back()].
+std::vector<int> MovedTowards(const std::vector<int>& from, const std::vector<double>& to,
+                              double damping) {
+  const int threads = static_cast<int>(from.size()) - 1;
+  std::vector<int> out = from;
+  for (int k = 1; k < threads; ++k) {
+    out[k] = static_cast<int>(std::lround(from[k] + damping * (to[k] - from[k])));
+    out[k] = std::clamp(out[k], out[k - 1], from[threads]);
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<int> BalancedBounds(const std::vector<int>& bounds, const std::vector<double>& busy,
                                 double damping) {
@@ -15,7 +31,7 @@ std::vector<int> BalancedBounds(const std::vector<int>& bounds, const std::vecto
   double total = 0.0;
   for (double b : busy) total += std::max(b, 0.0);
   if (!(total > 0.0) || !std::isfinite(total)) return bounds;
-  std::vector<int> out = bounds;
+  std::vector<double> ideal(bounds.begin(), bounds.end());
   // The work as a function of the particle index: piecewise linear, range t adding busy[t]
   // evenly over [bounds[t], bounds[t + 1]). Bound k goes where it reaches k / threads of the total.
   int t = 0;
@@ -29,12 +45,9 @@ std::vector<int> BalancedBounds(const std::vector<int>& bounds, const std::vecto
     const double b = std::max(busy[t], 0.0);
     const double len = bounds[t + 1] - bounds[t];
     const double frac = b > 0.0 ? std::clamp((target - before) / b, 0.0, 1.0) : 0.0;
-    const double ideal = bounds[t] + frac * len;
-    const double moved = bounds[k] + damping * (ideal - bounds[k]);
-    out[k] = static_cast<int>(std::lround(moved));
+    ideal[k] = bounds[t] + frac * len;
   }
-  for (int k = 1; k < threads; ++k) out[k] = std::clamp(out[k], out[k - 1], bounds[threads]);
-  return out;
+  return MovedTowards(bounds, ideal, damping);
 }
 
 double WorkOfRange(const std::vector<int>& bounds, const std::vector<double>& busy, int lo,
@@ -149,11 +162,8 @@ bool ThreadSplit::EndStep() {
   consider(sum);
   for (const auto& p : phases) consider(p);
   if (best_time > (1.0 - kTolerance) * now) return false;
-  std::vector<int> next = bounds_;
-  for (int k = 1; k < n; ++k) {
-    next[k] = static_cast<int>(std::lround(bounds_[k] + kDamping * (best[k] - bounds_[k])));
-    next[k] = std::clamp(next[k], next[k - 1], bounds_[n]);
-  }
+  std::vector<int> next =
+      MovedTowards(bounds_, std::vector<double>(best.begin(), best.end()), kDamping);
   if (next == bounds_) return false;
   bounds_ = std::move(next);
   return true;

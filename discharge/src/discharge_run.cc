@@ -133,15 +133,14 @@ void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s) {
   z.Save(dir / "zone_masses.svg");
 }
 
-}  // namespace
-
-namespace {
 // {"kick": [thread 0, thread 1, ...], "forces": [...], "gather": [...]}
 nlohmann::json ThreadWorkJson(const std::vector<std::vector<double>>& work) {
   nlohmann::json j = nlohmann::json::object();
-  for (std::size_t p = 0; p < work.size(); ++p) j[ThreadSplit::PhaseName(static_cast<int>(p))] = work[p];
+  for (std::size_t p = 0; p < work.size(); ++p)
+    j[ThreadSplit::PhaseName(static_cast<int>(p))] = work[p];
   return j;
 }
+
 }  // namespace
 
 nlohmann::json DischargeSummary::ToJson() const {

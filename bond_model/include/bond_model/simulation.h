@@ -115,10 +115,9 @@ class Simulation {
   const std::vector<int>& watched() const { return watched_; }
 
   // Which particles each thread owns in a step, and the seconds each thread worked
-  // (thread_split.h). The split follows the measured work unless SetAdaptiveSplit(false) keeps
-  // it even; the results are the same bits either way.
+  // (thread_split.h). The split follows the measured work; the results are the same bits for
+  // any split.
   const ThreadSplit& thread_split() const { return split_; }
-  void SetAdaptiveSplit(bool on) { split_.set_adaptive(on); }
   // Keeps the split at these bounds (ThreadSplit::Fix) while the team has bounds.size() - 1
   // threads and there are bounds.back() particles; for tests.
   void FixThreadSplitForTesting(std::vector<int> bounds) { split_.Fix(std::move(bounds)); }
@@ -142,10 +141,12 @@ class Simulation {
   bool NeedRebuild(double dmax2) const;     // from the largest squared displacement dmax2
   void ComputeForces(double dt_increment);  // dt_increment = 0: evaluate without advancing history
   void ComputePairForces(double dt, int lo, int hi);  // the pairs of particles [lo, hi)
-  void ComputeBondForces(double dt, int b0, int b1);  // bonds [b0, b1)
+  // Bonds [b0, b1); lists those that broke in `broke`, ascending, and clears their flags.
+  void ComputeBondForces(double dt, int b0, int b1, std::vector<int>* broke);
   void ComputeWallForces(double dt, int lo, int hi, std::vector<int>* touched);
   void BuildMeshIndex();
-  void GatherForces(bool kick, double dt, int begin, int end, std::vector<int>* watched, int* bad);  // kick: second half kick + finite check
+  // Particles [begin, end); kick: second half kick + finite check.
+  void GatherForces(bool kick, double dt, int begin, int end, std::vector<int>* watched, int* bad);
   int ForcePass(double dt_increment, bool kick);     // one parallel region; returns bad or -1
   void CheckOverlap(int i, int j, double overlap) const;
   // What a parallel region needs from before it: the split's team and particle count and the
@@ -194,7 +195,7 @@ class Simulation {
   std::vector<Vec3> x_at_build_;
   // Buffers of the list build, kept between builds (their memory is reused): the previous list
   // (for the contact histories), the counts, and per chunk of particles what the threads found.
-  std::vector<int> old_start_, old_j_, build_count_;
+  std::vector<int> old_start_, old_j_;
   std::vector<ContactHistory> old_hist_;
   std::vector<std::uint8_t> old_touch_;
   std::vector<std::vector<int>> build_chunks_;

@@ -101,8 +101,8 @@ struct DischargeSummary {
   // Seconds each thread worked in each phase of the steps (ThreadSplit::total_busy): where the
   // wall time went, for reports; [phase][thread], phases kick, forces, gather.
   std::vector<std::vector<double>> thread_work_seconds;
-  long long neighbor_builds = 0;        // neighbour-list builds in this run (resumed: since then)
-  double neighbor_build_seconds = 0.0;  // wall time in them
+  long long neighbor_builds = 0;        // the engine's neighbour-list builds since t = 0
+  double neighbor_build_seconds = 0.0;  // wall time in the builds of this process
   long long steps = 0;
   double dt = 0.0;                   // s, the step used
   TimeStepReport time_step;          // the scene's limits (Simulation::TimeStepLimits)
