@@ -85,7 +85,6 @@ Data PaperBlocks(int copies) {
 
 struct BondRun {
   std::vector<BondState> bonds;
-  std::vector<BondSection> sec;
   std::vector<Vec3> f, ti, tj;
   std::vector<std::uint8_t> broke;
   std::vector<BondOutput> failed;
@@ -125,7 +124,6 @@ int main(int argc, char** argv) {
   BondRun bond_run;
   auto reset_bonds = [&] {
     bond_run.bonds = d.bonds;
-    bond_run.sec.assign(nb, BondSection(0.0));
     bond_run.f.assign(nb, Vec3::Zero());
     bond_run.ti = bond_run.f;
     bond_run.tj = bond_run.f;
@@ -135,7 +133,7 @@ int main(int argc, char** argv) {
   auto vector_bonds = [&](void (*kernel)(const bond_pass::Args&, int, int)) {
     return [&, kernel] {
       const bond_pass::Args a = BondPassArgs(
-          bp, dt, bond_run.bonds, bond_run.sec, {d.x, d.v, d.w, d.radius, d.active, d.material},
+          bp, dt, bond_run.bonds, {d.x, d.v, d.w, d.radius, d.active, d.material},
           {bond_run.f, bond_run.ti, bond_run.tj, bond_run.broke, bond_run.failed});
       for (int k = 0; k < passes; ++k) kernel(a, 0, nb);
     };

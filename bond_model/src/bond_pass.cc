@@ -51,7 +51,6 @@ void RunScalar(const Args& a, int begin, int end) {
   p.critical_shear_stress = a.critical_shear_stress;
   p.breakable = a.breakable;
   BondState* bonds = reinterpret_cast<BondState*>(a.bonds);
-  BondSection* sec = reinterpret_cast<BondSection*>(a.sections);
   const Vec3 *x = reinterpret_cast<const Vec3*>(a.x), *v = reinterpret_cast<const Vec3*>(a.v),
              *w = reinterpret_cast<const Vec3*>(a.w);
   Vec3 *f = reinterpret_cast<Vec3*>(a.force_on_j), *ti = reinterpret_cast<Vec3*>(a.torque_on_i),
@@ -65,10 +64,8 @@ void RunScalar(const Args& a, int begin, int end) {
       tj[b].setZero();
       continue;
     }
-    // The section of the bond's disk, computed again only when its radius changed.
-    if (!(sec[b].radius == s.disk_radius)) sec[b] = BondSection(s.disk_radius);
     BondOutput out;
-    UpdateBondInline(p, sec[b], x[s.i], x[s.j], v[s.i], v[s.j], w[s.i], w[s.j], a.radius[s.i],
+    UpdateBondInline(p, BondSection(s.disk_radius), x[s.i], x[s.j], v[s.i], v[s.j], w[s.i], w[s.j], a.radius[s.i],
                      a.radius[s.j], a.dt, &s, /*stress=*/false, &out);
     f[b] = out.force_on_j;
     ti[b] = out.torque_on_i;

@@ -32,7 +32,8 @@ struct RawBond {
   bool broken;
 };
 
-// Mirrors BondSection: A = pi R_B^2, J = pi R_B^4 / 2, I = J / 2.
+// Mirrors BondSection: A = pi R_B^2, J = pi R_B^4 / 2, I = J / 2. BondSection's constructor
+// uses SectionOf, and the kernel computes the same products in the same order on its lanes.
 struct RawSection {
   double radius, area, polar_moment, moment_of_inertia;
 };
@@ -55,9 +56,9 @@ struct Args {
   double critical_normal_stress, critical_shear_stress;
   bool breakable;
   double dt;
-  // State, updated in place: bonds and their sections (refreshed when the disk radius changed).
+  // State, updated in place. Each bond's section is computed from its disk radius where it is
+  // used (a few products: cheaper than reading a stored copy).
   RawBond* bonds;
-  RawSection* sections;
   // Particles: Vec3 arrays as 3 doubles each.
   const double *x, *v, *w, *radius;
   const std::uint8_t* active;

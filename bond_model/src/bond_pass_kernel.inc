@@ -24,6 +24,32 @@ namespace {
 
 #include "simd_lanes.inc"
 
+// True in the lanes whose bond cannot break this step: there both stresses of the breakage test,
+// sigma = -F_n/A + |M_t| R_B/I and tau = |F_t|/A + |M_n| R_B/J, rounded as the exact lines below
+// round them, are below their critical values. The test is the same inequalities multiplied by
+// A I > 0 and A J > 0, in products only (the exact lines take four divisions and two square
+// roots, the slowest instructions of the pass), with a margin of 1e-10 of the magnitudes involved
+// (either form rounds within 1e-14 of them) and the moments' norms compared squared. NaN,
+// infinities, a zero section and squares near the bottom of the normal range give false, and the
+// exact lines decide.
+[[gnu::always_inline]] inline vm CannotBreak(vd nf, const v3& sf, vd tw, const v3& bm, vd area,
+                                             vd polar, vd inertia, vd disk, double sigma_c,
+                                             double tau_c) {
+  constexpr double kMargin = 1e-10, kTiny = 1e-290;
+  // -F_n I + |M_t| R_B A < sigma_c A I
+  const vd cap_n = sigma_c * (area * inertia), pull = (-nf) * inertia;
+  const vd room_n = (cap_n - pull) - kMargin * (Abs(pull) + Abs(cap_n));
+  const vd room_n2 = room_n * room_n, arm_n = disk * area;
+  const vd bend2 = Dot(bm, bm) * (arm_n * arm_n);
+  // |F_t| J + |M_n| R_B A < tau_c A J
+  const vd cap_t = tau_c * (area * polar);
+  const vd room_t = (cap_t - (Abs(tw) * disk) * area) - kMargin * Abs(cap_t);
+  const vd room_t2 = room_t * room_t;
+  const vd shear2 = Dot(sf, sf) * (polar * polar);
+  return (room_n > 0.0) & (room_n2 > kTiny) & (bend2 < room_n2 * (1.0 - kMargin)) &
+         (room_t > 0.0) & (room_t2 > kTiny) & (shear2 < room_t2 * (1.0 - kMargin));
+}
+
 }  // namespace
 
 void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
@@ -35,7 +61,6 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     int idx[kLanes], ii[kLanes], jj[kLanes];
     bool used[kLanes], live[kLanes];
     RawBond* bond[kLanes];
-    const RawSection* sec[kLanes];
     bool any_live = false;
     for (int l = 0; l < kLanes; ++l) {
       used[l] = b0 + l < end;
@@ -44,10 +69,6 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
       ii[l] = bond[l]->i;
       jj[l] = bond[l]->j;
       live[l] = used[l] && !bond[l]->broken && a.active[ii[l]] && a.active[jj[l]];
-      // The section of the bond's disk, computed again only when its radius changed.
-      RawSection& s = a.sections[idx[l]];
-      if (live[l] && !(s.radius == bond[l]->disk_radius)) s = SectionOf(bond[l]->disk_radius);
-      sec[l] = &s;
       any_live = any_live || live[l];
     }
     if (!any_live) {
@@ -60,13 +81,15 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
       continue;
     }
 #define BPM_LANES(expr) Lanes([&](int l) { return bond[l]->expr; })
-#define BPM_SEC(field) Lanes([&](int l) { return sec[l]->field; })
     const v3 x_i = Gather3(a.x, ii), x_j = Gather3(a.x, jj);
     const v3 v_i = Gather3(a.v, ii), v_j = Gather3(a.v, jj);
     const v3 w_i = Gather3(a.w, ii), w_j = Gather3(a.w, jj);
     const vd r_i = Gather(a.radius, ii), r_j = Gather(a.radius, jj);
-    const vd area = BPM_SEC(area), polar = BPM_SEC(polar_moment),
-             inertia = BPM_SEC(moment_of_inertia), disk = BPM_SEC(radius);
+    // The disk's section, SectionOf (bond_pass.h) on every lane: A = pi R_B^2, J = pi R_B^4 / 2,
+    // I = pi R_B^4 / 4, the same products in the same order.
+    const vd disk = BPM_LANES(disk_radius);
+    const vd area = (M_PI * disk) * disk, r4 = (area * disk) * disk;
+    const vd polar = r4 / 2.0, inertia = r4 / 4.0;
 
     const v3 d = x_j - x_i;                                      // d = x_j - x_i
     const vd len = Sqrt(Dot(d, d));                              // len = d.norm()
@@ -117,7 +140,6 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     tw = tw - ((wn * st) * polar) * dt;                          // M_n -= w_n S_t J dt
     bm = bm - wt * ((sn * inertia) * dt);                        // M_t -= w_t (S_n I dt)
 #undef BPM_LANES
-#undef BPM_SEC
 
     const v3 f = n * nf + sf;                                    // F_n n + F_t
     const v3 m = n * tw + bm;                                    // M_n n + M_t
@@ -125,8 +147,12 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     const v3 t_i = -m + Cross(xc - x_i, -f);
 
     // Breakage (EDEM): sigma_c < -F_n/A + |M_t| R_B / I, or tau_c < |F_t|/A + |M_n| R_B / J.
+    // The exact stresses only where a lane might break (CannotBreak): the same decisions.
     vd sigma = {}, tau = {};
-    if (a.breakable) {
+    const bool check = a.breakable && !AllLanes(CannotBreak(nf, sf, tw, bm, area, polar, inertia,
+                                                            disk, a.critical_normal_stress,
+                                                            a.critical_shear_stress));
+    if (check) {
       sigma = (-nf) / area + (Sqrt(Dot(bm, bm)) * disk) / inertia;
       tau = Sqrt(Dot(sf, sf)) / area + (Abs(tw) * disk) / polar;
     }
@@ -150,7 +176,7 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
       Store3(a.force_on_j + 3 * b, f, l);
       Store3(a.torque_on_i + 3 * b, t_i, l);
       Store3(a.torque_on_j + 3 * b, t_j, l);
-      if (a.breakable) {
+      if (check) {
         std::uint8_t failure = 0;
         if (sigma[l] > a.critical_normal_stress) {
           failure = 1;

@@ -12,7 +12,7 @@ double* Doubles(std::vector<Vec3>& v) { return reinterpret_cast<double*>(v.data(
 }  // namespace
 
 bond_pass::Args BondPassArgs(const BondParameters& p, double dt, std::vector<BondState>& bonds,
-                             std::vector<BondSection>& sections, const SphereArrays& spheres,
+                             const SphereArrays& spheres,
                              const BondPassOutputs& out) {
   bond_pass::Args a;
   a.normal_stiffness_per_area = p.normal_stiffness_per_area;
@@ -22,7 +22,6 @@ bond_pass::Args BondPassArgs(const BondParameters& p, double dt, std::vector<Bon
   a.breakable = p.breakable;
   a.dt = dt;
   a.bonds = reinterpret_cast<bond_pass::RawBond*>(bonds.data());
-  a.sections = reinterpret_cast<bond_pass::RawSection*>(sections.data());
   a.x = Doubles(spheres.x);
   a.v = Doubles(spheres.v);
   a.w = Doubles(spheres.w);

@@ -36,7 +36,7 @@ struct BondPassOutputs {
 };
 
 bond_pass::Args BondPassArgs(const BondParameters& p, double dt, std::vector<BondState>& bonds,
-                             std::vector<BondSection>& sections, const SphereArrays& spheres,
+                             const SphereArrays& spheres,
                              const BondPassOutputs& out);
 
 // The pair list and its per-pair state; `out` holds three Vec3 per pair (force on j, torques on

@@ -29,7 +29,6 @@ int Simulation::ForcePass(double dt, bool kick) {
     bond_ti_.assign(nb, Vec3::Zero());
     bond_tj_.assign(nb, Vec3::Zero());
   }
-  if (static_cast<int>(bond_sec_.size()) != nb) bond_sec_.assign(nb, BondSection(0.0));
   // Failures of this step, per bond (kept between steps: no allocation in the step loop). The
   // flags are all 0 between steps: the thread that finds one set clears it.
   bond_failed_.resize(nb);
@@ -200,7 +199,7 @@ void Simulation::ComputeBondForces(double dt, int b0, int b1, std::vector<int>* 
   broke->clear();
   if (b0 >= b1) return;
   const bond_pass::Args a =
-      BondPassArgs(options_.bonds, dt, bonds_, bond_sec_,
+      BondPassArgs(options_.bonds, dt, bonds_,
                    {p_.x, p_.v, p_.w, p_.radius, p_.active, p_.material},
                    {bond_f_, bond_ti_, bond_tj_, bond_broke_, bond_failed_});
   bond_pass::Run(a, b0, b1);

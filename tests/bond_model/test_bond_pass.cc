@@ -33,7 +33,6 @@ struct Scene {
 
 struct Result {
   std::vector<BondState> bonds;
-  std::vector<BondSection> sections;
   std::vector<Vec3> f, ti, tj;
   std::vector<std::uint8_t> broke;
   std::vector<BondOutput> failed;
@@ -103,7 +102,6 @@ Result Fresh(const Scene& s) {
   Result r;
   const int nb = static_cast<int>(s.bonds.size());
   r.bonds = s.bonds;
-  r.sections.assign(nb, BondSection(0.0));
   r.f.assign(nb, Vec3::Constant(7.0));  // not zero: a pass that skips a slot shows
   r.ti.assign(nb, Vec3::Constant(7.0));
   r.tj.assign(nb, Vec3::Constant(7.0));
@@ -117,7 +115,7 @@ using Kernel = void (*)(const bond_pass::Args&, int, int);
 Result Vectorised(Kernel kernel, const Scene& s, const BondParameters& p, double dt, int begin,
                   int end) {
   Result r = Fresh(s);
-  const bond_pass::Args a = BondPassArgs(p, dt, r.bonds, r.sections,
+  const bond_pass::Args a = BondPassArgs(p, dt, r.bonds,
                                          {s.x, s.v, s.w, s.radius, s.active, s.material},
                                          {r.f, r.ti, r.tj, r.broke, r.failed});
   kernel(a, begin, end);
@@ -143,7 +141,6 @@ void ExpectSame(const Result& want, const Result& got) {
     ExpectBits(w.axis, g.axis, at + "axis");
     ExpectBits(w.length, g.length, at + "length");
     EXPECT_EQ(w.broken, g.broken) << at;
-    ExpectBits(want.sections[b].area, got.sections[b].area, at + "section area");
     ExpectBits(want.f[b], got.f[b], at + "force_on_j");
     ExpectBits(want.ti[b], got.ti[b], at + "torque_on_i");
     ExpectBits(want.tj[b], got.tj[b], at + "torque_on_j");
@@ -227,6 +224,61 @@ TEST(BondPassKernel, BreaksInTensionAndInShearWithTheStressesOfTheScalarLaw) {
   ASSERT_GT(shear, 0);
   const Result got = Vectorised(&bond_pass::Run, s, Params(true), 2e-6, 0, 200);
   ExpectSame(want, got);
+}
+
+// The kernels skip the exact stresses where a product-only bound shows that no lane can break.
+// At the critical stress itself (the bond's stress rounded as the scalar law rounds it) the bond
+// must hold, one ulp below it it must break, in tension and in shear, as the scalar law decides.
+TEST(BondPassKernel, DecidesBreakageAtTheCriticalStressToTheLastBit) {
+  const Scene s = MakeScene(200, 11);
+  // The stresses of this step, from the scalar law with breakage on but out of reach.
+  BondParameters strong = Params(true);
+  strong.critical_normal_stress = strong.critical_shear_stress = 1e300;
+  auto stresses_of = [&](int b) {
+    BondState st = s.bonds[b];
+    const BondInput in{s.x[st.i], s.x[st.j], s.v[st.i], s.v[st.j], s.w[st.i], s.w[st.j],
+                       s.radius[st.i], s.radius[st.j], 2e-6};
+    return UpdateBond(strong, in, &st);
+  };
+  // A bond pulled apart (sigma > 0) and one in plain shear, both live.
+  int pulled = -1, sheared = -1;
+  for (int b = 0; b < 200 && (pulled < 0 || sheared < 0); ++b) {
+    const BondState& st = s.bonds[b];
+    if (st.broken || !s.active[st.i] || !s.active[st.j] || b % 10 == 6 || b % 10 == 7) continue;
+    const BondOutput o = stresses_of(b);
+    if (pulled < 0 && o.sigma > 0.0) {
+      pulled = b;
+    } else if (sheared < 0 && o.tau > 0.0) {
+      sheared = b;
+    }
+  }
+  ASSERT_GE(pulled, 0);
+  ASSERT_GE(sheared, 0);
+  struct Case {
+    int bond;
+    bool normal;
+    double critical;
+    bool breaks;
+  };
+  const double sigma = stresses_of(pulled).sigma, tau = stresses_of(sheared).tau;
+  for (const Case& c : {Case{pulled, true, sigma, false},
+                        Case{pulled, true, std::nextafter(sigma, 0.0), true},
+                        Case{sheared, false, tau, false},
+                        Case{sheared, false, std::nextafter(tau, 0.0), true}}) {
+    BondParameters p = strong;
+    (c.normal ? p.critical_normal_stress : p.critical_shear_stress) = c.critical;
+    const Result want = Scalar(s, p, 2e-6, 0, 200);
+    ASSERT_EQ(want.broke[c.bond], c.breaks ? 1 : 0) << "bond " << c.bond;
+    if (c.breaks) {
+      EXPECT_EQ(want.failed[c.bond].failure,
+                c.normal ? BondFailure::kTensionBending : BondFailure::kShearTwist);
+    }
+    for (const auto& [name, kernel] : Kernels()) {
+      SCOPED_TRACE(name + (c.normal ? " sigma_c " : " tau_c ") + std::to_string(c.critical) +
+                   (c.breaks ? ", one ulp below the stress" : ", at the stress"));
+      ExpectSame(want, Vectorised(kernel, s, p, 2e-6, 0, 200));
+    }
+  }
 }
 
 }  // namespace

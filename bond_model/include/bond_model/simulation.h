@@ -204,7 +204,6 @@ class Simulation {
 
   // Bonds: per-step results and per-particle adjacency.
   std::vector<Vec3> bond_f_, bond_ti_, bond_tj_;
-  std::vector<BondSection> bond_sec_;   // per bond: BondSection(disk_radius), kept up to date
   std::vector<BondOutput> bond_failed_;
   std::vector<std::uint8_t> bond_broke_;
   std::vector<int> bond_adj_start_, bond_adj_;
