@@ -25,12 +25,6 @@ static_assert(offsetof(RawBond, bending_moment) == offsetof(BondState, bending_m
 static_assert(offsetof(RawBond, axis) == offsetof(BondState, axis));
 static_assert(offsetof(RawBond, length) == offsetof(BondState, length));
 static_assert(offsetof(RawBond, broken) == offsetof(BondState, broken));
-static_assert(sizeof(RawSection) == sizeof(BondSection));
-static_assert(offsetof(RawSection, radius) == offsetof(BondSection, radius));
-static_assert(offsetof(RawSection, area) == offsetof(BondSection, area));
-static_assert(offsetof(RawSection, polar_moment) == offsetof(BondSection, polar_moment));
-static_assert(offsetof(RawSection, moment_of_inertia) ==
-              offsetof(BondSection, moment_of_inertia));
 static_assert(sizeof(RawOutput) == sizeof(BondOutput));
 static_assert(offsetof(RawOutput, force_on_j) == offsetof(BondOutput, force_on_j));
 static_assert(offsetof(RawOutput, torque_on_i) == offsetof(BondOutput, torque_on_i));
@@ -65,8 +59,8 @@ void RunScalar(const Args& a, int begin, int end) {
       continue;
     }
     BondOutput out;
-    UpdateBondInline(p, BondSection(s.disk_radius), x[s.i], x[s.j], v[s.i], v[s.j], w[s.i], w[s.j], a.radius[s.i],
-                     a.radius[s.j], a.dt, &s, /*stress=*/false, &out);
+    UpdateBondInline(p, BondSection(s.disk_radius), x[s.i], x[s.j], v[s.i], v[s.j], w[s.i],
+                     w[s.j], a.radius[s.i], a.radius[s.j], a.dt, &s, /*stress=*/false, &out);
     f[b] = out.force_on_j;
     ti[b] = out.torque_on_i;
     tj[b] = out.torque_on_j;

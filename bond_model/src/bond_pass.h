@@ -32,8 +32,9 @@ struct RawBond {
   bool broken;
 };
 
-// Mirrors BondSection: A = pi R_B^2, J = pi R_B^4 / 2, I = J / 2. BondSection's constructor
-// uses SectionOf, and the kernel computes the same products in the same order on its lanes.
+// The section formula, A = pi R_B^2, J = pi R_B^4 / 2, I = J / 2: BondSection's constructor
+// copies it field by field, and the kernel computes the same products in the same order on its
+// lanes.
 struct RawSection {
   double radius, area, polar_moment, moment_of_inertia;
 };

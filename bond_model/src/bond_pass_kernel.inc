@@ -147,11 +147,14 @@ void BPM_BOND_PASS_FN(const Args& a, int begin, int end) {
     const v3 t_i = -m + Cross(xc - x_i, -f);
 
     // Breakage (EDEM): sigma_c < -F_n/A + |M_t| R_B / I, or tau_c < |F_t|/A + |M_n| R_B / J.
-    // The exact stresses only where a lane might break (CannotBreak): the same decisions.
+    // The exact stresses only where a live lane might break (CannotBreak): the same decisions.
+    // Lanes that are not live store nothing of them, so their stale values do not count.
     vd sigma = {}, tau = {};
-    const bool check = a.breakable && !AllLanes(CannotBreak(nf, sf, tw, bm, area, polar, inertia,
-                                                            disk, a.critical_normal_stress,
-                                                            a.critical_shear_stress));
+    const vm dead = LaneMask([&](int l) { return !live[l]; });
+    const bool check =
+        a.breakable && !AllLanes(CannotBreak(nf, sf, tw, bm, area, polar, inertia, disk,
+                                             a.critical_normal_stress, a.critical_shear_stress) |
+                                 dead);
     if (check) {
       sigma = (-nf) / area + (Sqrt(Dot(bm, bm)) * disk) / inertia;
       tau = Sqrt(Dot(sf, sf)) / area + (Abs(tw) * disk) / polar;
