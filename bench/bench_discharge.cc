@@ -7,8 +7,15 @@
 //                                     and the 10-s wall time extrapolated at constant cost
 //   bench_discharge full [THREADS]    the paper's 10 s on THREADS (default 2) threads: hours;
 //                                     progress on stderr, the wall time at the end
+//   bench_discharge fill [SECONDS] [GRAMS] [THREADS]
+//                                     the blocks with a loose fill of GRAMS (default 100) for
+//                                     SECONDS (default 0.3: the fill created and in the box) on
+//                                     THREADS (default 2), beside the blocks alone for the same
+//                                     time (the baseline); steps/s and the 10-s wall time
+//                                     extrapolated at the fill's cost, against the 2 h target
 //
-// The quick figure is taken while the blocks fall into the box (no wheel contacts yet), and the
+// The quick figure is taken with the blocks laid in the box at t = 0 (--blocks-at-start) while
+// they fall (no wheel contacts yet), and the
 // extrapolation keeps all 3 640 spheres for 10 s although landed granules leave the scene; both
 // are stated beside the figure. Compare figures only within one invocation: the machines are
 // shared and noisy.
@@ -33,6 +40,7 @@ DischargeOptions PaperCase(double duration, int threads) {
   o.threads = threads;
   o.write_frames = false;
   o.output_interval = duration / 4;
+  o.feed.blocks_at_start = true;  // in play from the first step (the factory waits 0.12 s)
   return o;  // out_dir empty: nothing written
 }
 
@@ -92,12 +100,33 @@ int main(int argc, char** argv) {
   }
   if (what == "full") {
     const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
-    const Timed t = Run(PaperCase(10.0, threads), true);
+    DischargeOptions o = PaperCase(10.0, threads);
+    o.feed.blocks_at_start = false;  // the default scene: blocks created at 0.12 s
+    const Timed t = Run(o, true);
     Print(threads == 1 ? "1 thread" : "threads", t);
     std::printf("paper case wall time: %.0f s on %d threads = %.2fx the 1800 s target\n%s", t.wall,
                 threads, t.wall / 1800.0, t.summary.BriefReport().c_str());
     return 0;
   }
-  std::fprintf(stderr, "usage: bench_discharge quick [SECONDS] | full [THREADS]\n");
+  if (what == "fill") {
+    const double seconds = argc > 2 ? std::atof(argv[2]) : 0.3;
+    const double grams = argc > 3 ? std::atof(argv[3]) : 100.0;
+    const int threads = argc > 4 ? std::atoi(argv[4]) : 2;
+    DischargeOptions base = PaperCase(seconds, threads);
+    base.feed.blocks_at_start = false;  // the paper's timeline: blocks created at 0.12 s
+    DischargeOptions fill = base;
+    fill.feed.fill_mass = 1e-3 * grams;
+    const Timed a = Run(base, false);
+    Print("blocks", a);
+    const Timed b = Run(fill, true);
+    Print("fill", b);
+    const double steps_10s = 10.0 / base.dt;
+    const double wall = b.wall / b.summary.steps * steps_10s;
+    std::printf("fill of %.0f g (%d granules) costs %.2fx the blocks alone per step over the first %.2f s;\n"
+                "10 s with the fill, extrapolated at this cost: %.0f s on %d threads = %.2fx the 7200 s target\n",
+                grams, b.summary.fill_granules, b.wall / a.wall, seconds, wall, threads, wall / 7200.0);
+    return 0;
+  }
+  std::fprintf(stderr, "usage: bench_discharge quick [SECONDS] | full [THREADS] | fill [SECONDS] [GRAMS] [THREADS]\n");
   return 2;
 }

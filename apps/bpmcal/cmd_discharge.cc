@@ -20,7 +20,10 @@ struct DischargeArgs {
   std::string config, bonds, block, section = "scoop", out;
   double speed = 21.0, angle = 70.0, duration = 10.0, dt = 2e-6, ground_speed = 0.75;
   double zone_length = 0.2, zone_start = 0.0, drop_speed = 0.6, output_interval = 0.05;
-  int blocks = 20, threads = 0, zones = 10, loose = 0, snapshots = 10;
+  double fill_mass_g = 0.0, fill_rate_g_per_s = 1e3 * bpm::FeedOptions{}.fill_rate;
+  double block_time = bpm::FeedOptions{}.block_time;
+  bool blocks_at_start = false;
+  int blocks = 20, threads = 0, zones = 10, snapshots = 10;
   int grooves = bpm::WheelOptions{}.grooves;
   double groove_depth_mm = 1e3 * bpm::WheelOptions{}.groove_depth;
   double groove_width_mm = 1e3 * bpm::WheelOptions{}.groove_width;
@@ -59,7 +62,10 @@ void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
   o.threads = a.threads;
   o.zones = {a.zones, a.zone_length, a.zone_start};
   o.block_drop_speed = a.drop_speed;
-  o.loose_granules = a.loose;
+  o.feed.fill_mass = 1e-3 * a.fill_mass_g;
+  o.feed.fill_rate = 1e-3 * a.fill_rate_g_per_s;
+  o.feed.block_time = a.block_time;
+  o.feed.blocks_at_start = a.blocks_at_start;
   o.output_interval = a.output_interval;
   o.seed = a.seed;
   o.out_dir = a.out;
@@ -108,9 +114,20 @@ void AddDischargeCommand(CLI::App& app) {
   sub->add_option("--zone-length", a->zone_length, "Zone length, m")->capture_default_str();
   sub->add_option("--zone-start", a->zone_start, "Ground coordinate of zone 1, m")
       ->capture_default_str();
-  sub->add_option("--drop-speed", a->drop_speed, "Initial block speed down, m/s")
+  sub->add_option("--drop-speed", a->drop_speed,
+                  "Downward speed of the blocks and granules as the feed creates them, m/s")
       ->capture_default_str();
-  sub->add_option("--loose-granules", a->loose, "Extra unbonded granules")->capture_default_str();
+  sub->add_option("--fill-mass", a->fill_mass_g,
+                  "Loose granules (the block's granule size) fed into the box, g; 0: the blocks "
+                  "alone")
+      ->capture_default_str();
+  sub->add_option("--fill-rate", a->fill_rate_g_per_s, "Rate at which the fill is created, g/s")
+      ->capture_default_str();
+  sub->add_option("--block-time", a->block_time,
+                  "When the blocks are created above the box, s (the paper: 0.12)")
+      ->capture_default_str();
+  sub->add_flag("--blocks-at-start", a->blocks_at_start,
+                "Lay the blocks in the hopper at t = 0 instead of creating them above the box");
   sub->add_option("--output-interval", a->output_interval, "Frame/sample interval, s")
       ->capture_default_str();
   sub->add_flag("--no-frames", a->no_frames, "Skip run.h5/run.xdmf");

@@ -112,6 +112,16 @@ void Simulation::Deactivate(int i) {
   prepared_ = false;
 }
 
+void Simulation::Activate(int i, const Vec3& x, const Vec3& v) {
+  if (i < 0 || i >= p_.size()) ThrowInput("Activate: sphere " + std::to_string(i) + " out of range");
+  if (!x.allFinite() || !v.allFinite()) ThrowInput("Activate: position/velocity must be finite");
+  p_.active[i] = 1;
+  p_.x[i] = x;
+  p_.v[i] = p_.fixed[i] ? Vec3::Zero() : v;
+  p_.w[i].setZero();
+  prepared_ = false;
+}
+
 int Simulation::broken_bond_count() const {
   int n = 0;
   for (const auto& b : bonds_) n += b.broken ? 1 : 0;

@@ -76,6 +76,10 @@ class Simulation {
   // Bonds every pair whose contact spheres overlap (same group when groups >= 0); returns count.
   int FormBonds();
   void Deactivate(int i);  // removes a sphere from the simulation (its bonds break silently)
+  // Brings an inactive sphere (back) into the simulation at x with velocity v and no spin, as a
+  // particle factory creates it; its bonds, if intact, act again from their stored state (a
+  // bond's state is relative, so a rigid move of a whole dormant block leaves it stress-free).
+  void Activate(int i, const Vec3& x, const Vec3& v);
 
   void Step();
   // Steps until time >= t_end; calls observer after every step (return false to stop).

@@ -32,7 +32,9 @@ std::string DischargeRunKey(const DischargeOptions& o) {
       .Add("zones", {o.zones.count, o.zones.length, o.zones.start})
       .Add("seed", o.seed)
       .Add("block_drop_speed", o.block_drop_speed)
-      .Add("loose_granules", o.loose_granules)
+      .Add("feed", {o.feed.fill_mass, o.feed.fill_rate, o.feed.block_time, o.feed.blocks_at_start,
+                    o.feed.region_gap, o.feed.region_height, o.feed.check_interval,
+                    o.feed.attempts})
       .Add("output_interval", o.output_interval)
       .Add("write_frames", o.write_frames)
       .Add("snapshots", o.snapshots)
@@ -58,7 +60,7 @@ void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loo
   c->PutDoubles("discharge.landing.time", lt);
   c->PutDoubles("discharge.landing.coordinate", lc);
   c->PutDoubles("discharge.landing.mass", lm);
-  std::vector<double> st, sm, sf, sq;
+  std::vector<double> st, sm, sf, sq, sr;
   std::vector<long long> sb;
   for (const DischargeSample& x : s.samples) {
     st.push_back(x.time);
@@ -66,12 +68,14 @@ void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loo
     sf.push_back(x.mass_flow);
     sq.push_back(x.wheel_torque);
     sb.push_back(x.broken_bonds);
+    sr.push_back(x.freed_mass_fraction);
   }
   c->PutDoubles("discharge.sample.time", st);
   c->PutDoubles("discharge.sample.landed_mass", sm);
   c->PutDoubles("discharge.sample.mass_flow", sf);
   c->PutDoubles("discharge.sample.wheel_torque", sq);
   c->PutInts("discharge.sample.broken_bonds", sb);
+  c->PutDoubles("discharge.sample.freed_mass_fraction", sr);
 }
 
 void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s, DischargeLoopState* loop) {
@@ -101,13 +105,15 @@ void RestoreDischargeState(const CheckpointData& c, DischargeSummary* s, Dischar
   const auto& sf = c.Doubles("discharge.sample.mass_flow");
   const auto& sq = c.Doubles("discharge.sample.wheel_torque");
   const auto& sb = c.Ints("discharge.sample.broken_bonds");
+  const auto& sr = c.Doubles("discharge.sample.freed_mass_fraction");
   c.ExpectSize("discharge.sample.landed_mass", sm.size(), st.size());
   c.ExpectSize("discharge.sample.mass_flow", sf.size(), st.size());
   c.ExpectSize("discharge.sample.wheel_torque", sq.size(), st.size());
   c.ExpectSize("discharge.sample.broken_bonds", sb.size(), st.size());
+  c.ExpectSize("discharge.sample.freed_mass_fraction", sr.size(), st.size());
   s->samples.clear();
   for (std::size_t k = 0; k < st.size(); ++k)
-    s->samples.push_back({st[k], sm[k], sf[k], static_cast<int>(sb[k]), sq[k]});
+    s->samples.push_back({st[k], sm[k], sf[k], static_cast<int>(sb[k]), sq[k], sr[k]});
 }
 
 }  // namespace bpm

@@ -13,7 +13,7 @@
 namespace bpm {
 
 struct DischargeLoopState {
-  std::vector<std::uint8_t> state;  // per sphere: 0 in play, 1 landed, 2 removed
+  std::vector<std::uint8_t> state;  // per sphere, a FeedSphereState (feed_factory.h)
   double torque_sum = 0.0, interval_torque = 0.0, last_landed = 0.0, last_t = 0.0;
   long long interval_steps = 0;
   double next_sample = 0.0;

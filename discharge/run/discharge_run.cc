@@ -62,11 +62,11 @@ void TrackGround(const DischargeOptions& o, const DischargeScene& sc, Simulation
                        x.y() > 0.5 || x.y() < sc.outlet_y - o.discharger.ground_length ||
                        x.z() > 1.0 || !x.allFinite();
     if (stray) {
-      (*state)[i] = 2;
+      (*state)[i] = kRemoved;
       s->removed_mass += p.mass[i];
       sim.Deactivate(i);
     } else if (x.z() - p.radius[i] <= sc.ground_z + 0.02 * p.radius[i]) {
-      (*state)[i] = 1;
+      (*state)[i] = kLanded;
       const double coord = o.ground_speed * t - (sc.outlet_y - x.y());
       s->landings.push_back({t, coord, p.mass[i]});
       s->landed_mass += p.mass[i];
@@ -79,8 +79,9 @@ DischargeCensus Census(const DischargeScene& sc, const std::vector<std::uint8_t>
   DischargeCensus c;
   const Particles& p = sc.sim->particles();
   for (int i = 0; i < p.size(); ++i) {
-    if (state[i] == 1) ++c.landed;
-    else if (state[i] == 2) ++c.removed;
+    if (state[i] == kLanded) ++c.landed;
+    else if (state[i] == kRemoved) ++c.removed;
+    else if (state[i] == kWaiting) ++c.waiting;
     else if (p.x[i].z() >= sc.outlet_z) ++c.in_discharger;
     else ++c.falling;
   }
@@ -135,11 +136,11 @@ void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s,
   WriteTextAtomically(dir / "metrics.json", s.ToJson().dump(2) + "\n");
   std::ostringstream flow, broken, zones, land;
   flow << "time_s,landed_mass_kg,mass_flow_kg_per_s,wheel_torque_nm\n";
-  broken << "time_s,broken_bonds\n";
+  broken << "time_s,broken_bonds,freed_mass_fraction\n";
   std::vector<double> t, q;
   for (const DischargeSample& x : s.samples) {
     flow << x.time << ',' << x.landed_mass << ',' << x.mass_flow << ',' << x.wheel_torque << '\n';
-    broken << x.time << ',' << x.broken_bonds << '\n';
+    broken << x.time << ',' << x.broken_bonds << ',' << x.freed_mass_fraction << '\n';
     t.push_back(x.time);
     q.push_back(1e3 * x.mass_flow);
   }
@@ -182,6 +183,37 @@ nlohmann::json ThreadWorkJson(const std::vector<std::vector<double>>& work) {
 
 namespace {
 
+double NanIfNot(bool ok, double v) { return ok ? v : NAN; }
+
+nlohmann::json SteadyJson(const SteadyDischarge& d) {
+  return {{"reached", d.reached},
+          {"method", "MSER-5 on the landed mass flow (docs/discharge.md)"},
+          {"start_s", NanIfNot(d.reached, d.start_time)},
+          {"mass_flow_kg_per_s", NanIfNot(d.reached, d.mass_flow)},
+          {"revolutions", NanIfNot(d.reached, d.revolutions)},
+          {"zones_laid", d.zones_laid},
+          {"zone_start_m", NanIfNot(d.zones_laid, d.zone_start)},
+          {"zone_masses_kg", d.zone_masses},
+          {"cv_percent", NanIfNot(d.zones_laid, d.cv_percent)},
+          {"note", d.note}};
+}
+
+// The breakage at the times of the paper's Fig. 9 (3.15, 6.7 and 10 s), from the first sample at
+// or after each; a time past the run is left out.
+nlohmann::json AtPaperTimesJson(const std::vector<DischargeSample>& samples) {
+  nlohmann::json j = nlohmann::json::array();
+  for (double t : {3.15, 6.7, 10.0}) {
+    for (const DischargeSample& x : samples) {
+      if (x.time < t - 1e-9) continue;
+      j.push_back({{"time_s", t}, {"sample_time_s", x.time}, {"bonds_broken", x.broken_bonds},
+                   {"freed_mass_fraction", x.freed_mass_fraction},
+                   {"landed_mass_kg", x.landed_mass}});
+      break;
+    }
+  }
+  return j;
+}
+
 nlohmann::json BreakageByRegionJson(const std::array<int, kBreakageRegions>& counts) {
   nlohmann::json j = nlohmann::json::object();
   for (BreakageRegion r : AllBreakageRegions()) j[RegionName(r)] = counts[static_cast<int>(r)];
@@ -202,14 +234,22 @@ nlohmann::json DischargeSummary::ToJson() const {
           {"bonds_broken", bonds_broken},
           {"spheres", spheres},
           {"block_mass_kg", block_mass},
+          {"fill_mass_kg", fill_mass},
+          {"fill_granules", fill_granules},
+          {"fed_mass_kg", fed_mass},
+          {"landed_fraction", fed_mass > 0.0 ? landed_mass / fed_mass : 0.0},
           {"discharged_mass_kg", landed_mass},
           {"removed_mass_kg", removed_mass},
           {"zone_masses_kg", zone_masses},
           {"revolutions", revolutions},
           {"mass_per_revolution_kg", mass_per_revolution},
           {"eq3_mass_per_revolution_kg", eq3_mass_per_revolution},
+          {"steady_mass_per_revolution_kg", NanIfNot(steady.reached, steady.mass_per_revolution)},
+          {"steady_state", SteadyJson(steady)},
+          {"at_paper_times", AtPaperTimesJson(samples)},
           {"mean_wheel_torque_nm", mean_wheel_torque},
-          {"census", {{"in_discharger", census.in_discharger}, {"falling", census.falling},
+          {"census", {{"waiting", census.waiting},
+                      {"in_discharger", census.in_discharger}, {"falling", census.falling},
                       {"landed", census.landed}, {"removed", census.removed}}},
           {"steps", steps},
           {"dt_s", dt},
@@ -233,10 +273,14 @@ nlohmann::json DischargeSummary::ToJson() const {
 std::string DischargeSummary::BriefReport() const {
   std::ostringstream s;
   s << "discharge: " << spheres << " spheres, " << bonds_formed << " bonds; landed "
-    << 1e3 * landed_mass << " g of " << 1e3 * block_mass << " g; CV " << cv_percent
+    << 1e3 * landed_mass << " g of " << 1e3 * fed_mass << " g fed (blocks " << 1e3 * block_mass
+    << " g, fill " << 1e3 * fill_mass << " g); CV " << cv_percent
     << " %; broken bonds " << 100.0 * broken_bond_fraction << " %; freed mass "
     << 100.0 * freed_mass_fraction << " %; " << 1e3 * mass_per_revolution
-    << " g/rev (Eq. 3: " << 1e3 * eq3_mass_per_revolution << " g/rev); torque "
+    << " g/rev (Eq. 3: " << 1e3 * eq3_mass_per_revolution << " g/rev"
+    << (steady.reached ? "; steady " + std::to_string(1e3 * steady.mass_per_revolution) + " g/rev"
+                       : std::string())
+    << "); torque "
     << mean_wheel_torque << " N m; " << steps << " steps in " << wall_seconds << " s\n";
   return s.str();
 }
@@ -285,7 +329,10 @@ Manifest DischargeManifest(const DischargeOptions& o) {
                   {"zones", o.zones.count}, {"zone_length_m", o.zones.length},
                   {"zone_start_m", o.zones.start},
                   {"block_drop_speed_m_per_s", o.block_drop_speed},
-                  {"loose_granules", o.loose_granules}, {"grooves", o.wheel.grooves},
+                  {"fill_mass_g", 1e3 * o.feed.fill_mass},
+                  {"fill_rate_g_per_s", 1e3 * o.feed.fill_rate},
+                  {"block_time_s", o.feed.block_time},
+                  {"blocks_at_start", o.feed.blocks_at_start}, {"grooves", o.wheel.grooves},
                   {"groove_depth_m", o.wheel.groove_depth},
                   {"groove_width_m", o.wheel.groove_width},
                   {"scoop_steep_run_m", o.wheel.scoop_steep_run},
@@ -342,6 +389,21 @@ class SnapshotSchedule {
   long long done_ = -1;
 };
 
+// The blocks' freed-mass fraction now: single granules' mass over the blocks' mass (the fill's
+// loose granules are not the blocks' and are left out).
+double BlockFreedFraction(const DischargeScene& sc) {
+  const Simulation& sim = *sc.sim;
+  const auto& m = sim.particles().mass;
+  std::vector<double> masses(m.begin(), m.begin() + sc.block_spheres);
+  std::vector<std::array<int, 2>> pairs;
+  std::vector<bool> broken;
+  for (const BondState& b : sim.bonds()) {
+    pairs.push_back({b.i, b.j});
+    broken.push_back(b.broken);
+  }
+  return FreedMassFraction(masses, pairs, broken);
+}
+
 // One step's bookkeeping: the ground, the wheel torque, the time series.
 void RecordStep(const DischargeOptions& o, const DischargeScene& sc, const Vec3& axis,
                 bool watching, long long total_steps, DischargeLoopState* loop, DischargeSummary* s) {
@@ -356,7 +418,7 @@ void RecordStep(const DischargeOptions& o, const DischargeScene& sc, const Vec3&
     const double flow = (s->landed_mass - loop->last_landed) / (t - loop->last_t);
     s->samples.push_back({t, s->landed_mass, flow,
                           static_cast<int>(sim.breakage_log().size()),
-                          loop->interval_torque / loop->interval_steps});
+                          loop->interval_torque / loop->interval_steps, BlockFreedFraction(sc)});
     loop->last_landed = s->landed_mass;
     loop->last_t = t;
     loop->interval_torque = 0.0;
@@ -383,18 +445,13 @@ void ComputeMetrics(const DischargeOptions& o, const DischargeScene& sc,
                     const DischargeLoopState& loop, DischargeSummary* s) {
   const Simulation& sim = *sc.sim;
   const Particles& p = sim.particles();
-  std::vector<double> masses(p.mass.begin(), p.mass.end());
-  std::vector<std::array<int, 2>> pairs;
-  std::vector<bool> broken;
-  for (const BondState& b : sim.bonds()) {
-    pairs.push_back({b.i, b.j});
-    broken.push_back(b.broken);
-  }
-  for (double m : masses) s->block_mass += m;
+  for (int i = 0; i < p.size(); ++i) (i < sc.block_spheres ? s->block_mass : s->fill_mass) += p.mass[i];
+  s->fed_mass = s->block_mass + s->fill_mass;
+  s->fill_granules = p.size() - sc.block_spheres;
   s->steps = sim.step_count();
   s->bonds_broken = static_cast<int>(sim.breakage_log().size());
   s->broken_bond_fraction = BrokenBondFraction(s->bonds_broken, s->bonds_formed);
-  s->freed_mass_fraction = FreedMassFraction(masses, pairs, broken);
+  s->freed_mass_fraction = BlockFreedFraction(sc);
   s->zone_masses = ZoneMasses(s->landings, o.zones);
   s->cv_percent = UniformityCvPercent(s->zone_masses);
   s->revolutions = std::abs(o.speed_rpm) / 60.0 * sim.time();
@@ -407,6 +464,12 @@ void ComputeMetrics(const DischargeOptions& o, const DischargeScene& sc,
   eq3.pitch = wf.circumferential_pitch;
   eq3.driving = o.discharger.brush_gap;
   s->eq3_mass_per_revolution = Eq3MassPerRevolution(eq3);
+  std::vector<double> times, flows;
+  for (const DischargeSample& x : s->samples) {
+    times.push_back(x.time);
+    flows.push_back(x.mass_flow);
+  }
+  s->steady = FindSteadyDischarge(times, flows, s->landings, o.zones, o.ground_speed, o.speed_rpm);
   s->mean_wheel_torque = s->steps > 0 ? loop.torque_sum / s->steps : 0.0;
   s->census = Census(sc, loop.state);
   LocateBreakage(o, sc, s);
@@ -435,7 +498,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   std::unique_ptr<RunWriter> writer = MakeFrameWriter(o);
 
   DischargeLoopState loop;
-  loop.state.assign(s.spheres, 0);
+  loop.state = sc.initial_state;
   loop.next_sample = o.output_interval;
   const long long total_steps = static_cast<long long>(std::ceil(o.duration / o.dt - 0.5));
   const CheckpointOptions& ck = o.checkpoint;
@@ -455,6 +518,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
     if (writer) writer->Resume(sim, c, from);
   };
   hooks.after_step = [&] {
+    sc.feed.Create(sim, &loop.state);
     RecordStep(o, sc, axis, watching, total_steps, &loop, &s);
     if (writer) writer->MaybeWrite(sim);
     snapshots.AfterStep(sc, s);
@@ -469,6 +533,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   const std::string run_key = ck.enabled() || ck.resuming() ? DischargeRunKey(o) : "";
   RunLoop run(&sim, {run_key, ck, total_steps}, std::move(hooks));
   const bool resumed = run.Start();
+  if (!resumed) sc.feed.Create(sim, &loop.state);
   watching = WatchGround(o, sc, sim);
   snapshots.Start(sc, s, resumed);
   run.Run();

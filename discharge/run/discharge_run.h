@@ -24,6 +24,8 @@
 #include "discharge/run/breakage_region.h"
 #include "discharge/run/discharge_block_reader.h"
 #include "discharge/run/discharge_metrics.h"
+#include "discharge/run/feed_factory.h"
+#include "discharge/run/steady_state.h"
 
 namespace bpm {
 
@@ -44,8 +46,8 @@ struct DischargeOptions {
   ZoneLayout zones;                                    // statistics zones on the ground
   std::uint64_t seed = 1;                              // block rotations
   int threads = 0;                                     // OpenMP threads; 0: the default
-  double block_drop_speed = 0.6;                       // m/s, initial downward block speed
-  int loose_granules = 0;                              // extra unbonded granules above the blocks
+  double block_drop_speed = 0.6;  // m/s, downward speed of what the feed creates (paper: 0.6)
+  FeedOptions feed;               // the factory: blocks at 0.12 s, an optional loose fill
   double output_interval = 0.05;                       // s, frames and time-series samples
   std::filesystem::path out_dir;                       // run folder; empty: write nothing
   bool write_frames = true;                            // run.h5 / run.xdmf through RunWriter
@@ -66,11 +68,12 @@ struct DischargeOptions {
 
 // Where each sphere is (mass conservation: the four add up to the total).
 struct DischargeCensus {
+  int waiting = 0;        // not yet created by the feed factory
   int in_discharger = 0;  // active, at or above the outlet mouth
   int falling = 0;        // active, below the outlet mouth, above the ground
   int landed = 0;         // laid on the ground (deactivated)
   int removed = 0;        // fell through the ground or left the domain (deactivated)
-  int total() const { return in_discharger + falling + landed + removed; }
+  int total() const { return waiting + in_discharger + falling + landed + removed; }
 };
 
 struct DischargeSample {
@@ -79,13 +82,17 @@ struct DischargeSample {
   double mass_flow = 0.0;      // kg/s, landed over the last interval
   int broken_bonds = 0;        // cumulative breakage events
   double wheel_torque = 0.0;   // N m, about +x, on the wheel from the granules (this step)
+  double freed_mass_fraction = 0.0;  // of the blocks' mass, now (FreedMassFraction)
 };
 
 struct DischargeSummary {
   int spheres = 0;
   int bonds_formed = 0;
   int bonds_broken = 0;              // breakage events
-  double block_mass = 0.0;           // kg, all spheres
+  double block_mass = 0.0;           // kg, the blocks' spheres
+  double fill_mass = 0.0;            // kg, the loose fill's granules
+  int fill_granules = 0;             // loose granules of the fill
+  double fed_mass = 0.0;             // kg, everything fed: blocks and fill
   double landed_mass = 0.0;          // kg
   double removed_mass = 0.0;         // kg
   double cv_percent = 0.0;           // Y1 (NaN if undefined)
@@ -95,6 +102,9 @@ struct DischargeSummary {
   double revolutions = 0.0;
   double mass_per_revolution = 0.0;  // kg, landed / revolutions
   double eq3_mass_per_revolution = 0.0;  // kg, Eq. 3 with the documented assumptions
+  // After the start-up transient (steady_state.h): when it ends, the mass per revolution and the
+  // CV over zones laid in steady state (NaN where no steady state was found).
+  SteadyDischarge steady;
   double mean_wheel_torque = 0.0;    // N m, about +x, on the wheel from the granules
   DischargeCensus census;
   std::vector<GroundLanding> landings;
@@ -135,10 +145,15 @@ struct DischargeScene {
   double outlet_y = 0.0;  // m
   double outlet_z = 0.0;  // m
   std::vector<std::array<int, 2>> bonds;  // as added (sphere indices)
+  int block_spheres = 0;  // spheres [0, block_spheres) are the blocks', the fill's follow
+  FeedFactory feed;       // creates what is due (blocks, fill); empty when all start in play
+  std::vector<std::uint8_t> initial_state;  // per sphere, FeedSphereState at t = 0
 };
 
-// Builds the scene: walls, `blocks` randomly rotated copies of `block` placed without overlap
-// in the box above the wheel, their bonds. Throws kInput for invalid options.
+// Builds the scene: walls, `blocks` randomly rotated copies of `block` with their bonds and the
+// loose fill, all dormant in the feed factory (feed_factory.h), or the blocks laid without
+// overlap in the hopper at t = 0 (FeedOptions::blocks_at_start). Throws kInput for invalid
+// options or a fill the box cannot hold.
 DischargeScene BuildDischargeScene(const DischargeOptions& options, const DischargeBlock& block);
 
 // Uniform random rotation (Shoemake) from three uniforms in [0, 1).

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <cstdio>
+#include <limits>
 #include <random>
 
 #include "bond_model/io/bond_table.h"
@@ -31,7 +33,7 @@ bool DischargeOptions::IsValid(std::string* error) const {
   if (!(zones.length > 0.0)) return fail("zone length: must be > 0 m");
   if (threads < 0) return fail("threads: must be >= 0");
   if (!(block_drop_speed >= 0.0)) return fail("block drop speed: must be >= 0 m/s");
-  if (loose_granules < 0) return fail("loose granules: must be >= 0");
+  if (!feed.IsValid(error)) return false;
   if (!(output_interval > 0.0)) return fail("output interval: must be > 0 s");
   if (snapshots < 0 || snapshots > 10000) return fail("snapshots: must be in [0, 10000]");
   if (snapshots > 0 && duration / snapshots < dt * (1.0 - 1e-9))
@@ -83,6 +85,130 @@ std::vector<Vec3> HopperSlots(const WheelOptions& w, const DischargerOptions& d,
     }
   }
   return slots;
+}
+
+
+// The factory region: the rim's opening, region_gap above the rim, region_height tall.
+FeedRegion MakeFeedRegion(const DischargerOptions& d, const FeedOptions& f) {
+  FeedRegion r;
+  r.lo = Vec3(-0.5 * d.top_length, -0.5 * d.top_width, d.top_z + f.region_gap);
+  r.hi = Vec3(0.5 * d.top_length, 0.5 * d.top_width, d.top_z + f.region_gap + f.region_height);
+  return r;
+}
+
+// m^3 of the hopper between the throat and the rim (a prismatoid: h/6 (A0 + 4 Am + A1)).
+double HopperVolume(const WheelOptions& w, const DischargerOptions& d) {
+  const double x0 = w.length + 2.0 * d.end_gap, y0 = d.throat_width;
+  const double x1 = d.top_length, y1 = d.top_width;
+  return (d.top_z - d.throat_z) / 6.0 * (x0 * y0 + x1 * y1 + (x0 + x1) * (y0 + y1));
+}
+
+// Refuses a feed the hopper cannot hold at Eq. 3's bulk density (docs/discharge.md).
+void CheckFeedFits(const DischargeOptions& o, const WheelOptions& w, double block_mass) {
+  const double bulk = Eq3Inputs{}.bulk_density;
+  const double need = (o.feed.fill_mass + block_mass) / bulk, room = HopperVolume(w, o.discharger);
+  if (need <= room) return;
+  char m[400];
+  std::snprintf(m, sizeof m,
+                "discharge: the feed (fill %.4g g + blocks %.4g g) takes about %.4g cm^3 at a bulk "
+                "density of %.0f kg/m^3, more than the %.4g cm^3 of the box above the throat; "
+                "--fill-mass is in grams (a unit slip? 0.1 kg is --fill-mass 100)",
+                1e3 * o.feed.fill_mass, 1e3 * block_mass, 1e6 * need, bulk, 1e6 * room);
+  ThrowInput(m);
+}
+
+struct BlockShape {
+  Vec3 centroid = Vec3::Zero();
+  double reach = 0.0;        // m, bounding radius about the centroid
+  double mean_radius = 0.0;  // m
+};
+
+BlockShape ShapeOf(const DischargeBlock& block) {
+  BlockShape b;
+  for (const Vec3& p : block.positions) b.centroid += p;
+  b.centroid /= block.size();
+  for (int i = 0; i < block.size(); ++i) {
+    b.reach = std::max(b.reach, (block.positions[i] - b.centroid).norm() + block.radii[i]);
+    b.mean_radius += block.radii[i] / block.size();
+  }
+  return b;
+}
+
+// Adds the `blocks` copies (randomly rotated, bonded) and the fill's loose granules; in the
+// factory (dormant, created when due) or, with blocks_at_start, the blocks in play in the hopper.
+void AddFeed(const DischargeOptions& o, const WheelOptions& wheel, const DischargeBlock& block,
+             int urea, DischargeScene* sc) {
+  Simulation& sim = *sc->sim;
+  const BlockShape shape = ShapeOf(block);
+  const bool factory = !o.feed.blocks_at_start;
+  const FeedRegion region = MakeFeedRegion(o.discharger, o.feed);
+  sc->feed = FeedFactory(region, o.block_drop_speed,
+                         static_cast<int>(std::llround(o.feed.check_interval / o.dt)),
+                         o.feed.attempts, o.seed);
+  const Vec3 centre = 0.5 * (region.lo + region.hi);
+  std::vector<Vec3> slots;
+  if (!factory) slots = HopperSlots(wheel, o.discharger, shape.reach, o.blocks, 0.0);
+  std::mt19937_64 rng(o.seed);
+  const Vec3 v0(0.0, 0.0, -o.block_drop_speed);
+  std::vector<std::vector<Vec3>> offsets(o.blocks);
+  for (int b = 0; b < o.blocks; ++b) {
+    const double u1 = Uniform(rng), u2 = Uniform(rng), u3 = Uniform(rng);
+    const Mat3 rot = RandomRotation(u1, u2, u3);
+    const int first = sim.particles().size();
+    for (int i = 0; i < block.size(); ++i) {
+      ParticleSpec s;
+      s.radius = block.radii[i];
+      s.material = urea;
+      offsets[b].push_back(rot * (block.positions[i] - shape.centroid));
+      s.position = (factory ? centre : slots[b]) + offsets[b].back();
+      s.velocity = factory ? Vec3::Zero() : v0;
+      s.group = b;
+      sim.AddParticle(s);
+    }
+    for (const auto& [i, j] : block.bonds) {
+      sim.AddBond(first + i, first + j);
+      sc->bonds.push_back({std::min(first + i, first + j), std::max(first + i, first + j)});
+    }
+  }
+  sc->block_spheres = sim.particles().size();
+  double block_mass = 0.0;
+  for (double m : sim.particles().mass) block_mass += m;
+  CheckFeedFits(o, wheel, block_mass);
+
+  // The fill: granules of the block's mean size, due at the fill rate from t = 0.
+  const double density = sim.materials().material(urea).density;
+  const double r = shape.mean_radius;
+  const double m_granule = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const int fill = o.feed.fill_mass > 0.0
+                       ? std::max(1, static_cast<int>(std::llround(o.feed.fill_mass / m_granule)))
+                       : 0;
+  for (int k = 0; k < fill; ++k) {
+    ParticleSpec s;
+    s.radius = r;
+    s.material = urea;
+    s.position = centre;
+    sim.AddParticle(s);
+  }
+  sc->initial_state.assign(sim.particles().size(), kWaiting);
+  if (!factory) std::fill_n(sc->initial_state.begin(), sc->block_spheres, kInPlay);
+
+  // The factory's items in order of due time: the fill granules due before the blocks, the
+  // blocks, the rest of the fill.
+  const std::vector<double> one_radius{r};
+  int next_fill = 0;
+  auto add_fill_until = [&](double t) {
+    for (; next_fill < fill && next_fill * m_granule / o.feed.fill_rate <= t; ++next_fill)
+      sc->feed.Add(next_fill * m_granule / o.feed.fill_rate, sc->block_spheres + next_fill,
+                   {Vec3::Zero()}, one_radius);
+  };
+  if (factory) {
+    add_fill_until(o.feed.block_time);
+    for (int b = 0; b < o.blocks; ++b)
+      sc->feed.Add(o.feed.block_time, b * block.size(), offsets[b], block.radii);
+  }
+  add_fill_until(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < sim.particles().size(); ++i)
+    if (sc->initial_state[i] == kWaiting) sim.Deactivate(i);
 }
 
 }  // namespace
@@ -138,48 +264,7 @@ DischargeScene BuildDischargeScene(const DischargeOptions& o, const DischargeBlo
   g.surface_velocity = o.ground_speed * d.ground_travel;
   sc.ground_wall = sim.AddWall(g);
 
-  // Blocks: centroid, bounding radius, random rotation, a free slot each.
-  Vec3 c = Vec3::Zero();
-  for (const Vec3& p : block.positions) c += p;
-  c /= block.size();
-  double rb = 0.0, r_mean = 0.0;
-  for (int i = 0; i < block.size(); ++i) {
-    rb = std::max(rb, (block.positions[i] - c).norm() + block.radii[i]);
-    r_mean += block.radii[i] / block.size();
-  }
-  const std::vector<Vec3> slots = HopperSlots(wheel, o.discharger, rb, o.blocks, 0.0);
-  std::mt19937_64 rng(o.seed);
-  const Vec3 v0(0.0, 0.0, -o.block_drop_speed);
-  for (int b = 0; b < o.blocks; ++b) {
-    const double u1 = Uniform(rng), u2 = Uniform(rng), u3 = Uniform(rng);
-    const Mat3 rot = RandomRotation(u1, u2, u3);
-    const int first = sim.particles().size();
-    for (int i = 0; i < block.size(); ++i) {
-      ParticleSpec s;
-      s.radius = block.radii[i];
-      s.material = urea;
-      s.position = slots[b] + rot * (block.positions[i] - c);
-      s.velocity = v0;
-      s.group = b;
-      sim.AddParticle(s);
-    }
-    for (const auto& [i, j] : block.bonds) {
-      sim.AddBond(first + i, first + j);
-      sc.bonds.push_back({std::min(first + i, first + j), std::max(first + i, first + j)});
-    }
-  }
-  // Loose granules: a lattice layer above the blocks.
-  if (o.loose_granules > 0) {
-    const double top = slots.back().z() + rb;
-    for (const Vec3& p : HopperSlots(wheel, o.discharger, r_mean, o.loose_granules, top)) {
-      ParticleSpec s;
-      s.radius = r_mean;
-      s.material = urea;
-      s.position = p;
-      s.velocity = v0;
-      sim.AddParticle(s);
-    }
-  }
+  AddFeed(o, wheel, block, urea, &sc);
   return sc;
 }
 

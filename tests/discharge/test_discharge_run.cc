@@ -24,6 +24,7 @@ DischargeOptions Small(int blocks, double duration) {
   o.blocks = blocks;
   o.duration = duration;
   o.threads = 1;
+  o.feed.blocks_at_start = true;  // in the hopper at t = 0: short runs see the machine at work
   return o;
 }
 
@@ -86,11 +87,17 @@ TEST(DischargeScene, BlocksStartInTheBoxWithoutOverlapAndBonded) {
 
 TEST(DischargeRun, EverySphereIsAccountedFor) {
   DischargeOptions o = Small(2, 0.02);
+  o.feed.fill_mass = 1e-3;  // 136 loose granules, created from t = 0 at 0.1 kg/s (10 ms)
+  o.feed.fill_rate = 0.1;
   const DischargeSummary s = RunDischarge(o);
   EXPECT_EQ(s.census.total(), s.spheres);
+  EXPECT_EQ(s.fill_granules, s.spheres - 2 * ReadDischargeBlock(kBlock).size());
+  EXPECT_NEAR(s.fill_mass, 1e-3, 0.5 * s.fill_mass / s.fill_granules);
+  EXPECT_EQ(s.census.waiting, 0);  // all created by 10 ms
+  EXPECT_DOUBLE_EQ(s.fed_mass, s.block_mass + s.fill_mass);
   EXPECT_EQ(s.census.landed, static_cast<int>(s.landings.size()));
   EXPECT_GT(s.block_mass, 0.0);
-  EXPECT_LE(s.landed_mass + s.removed_mass, s.block_mass * (1 + 1e-12));
+  EXPECT_LE(s.landed_mass + s.removed_mass, s.fed_mass * (1 + 1e-12));
   EXPECT_GE(s.broken_bond_fraction, 0.0);
   EXPECT_LE(s.broken_bond_fraction, 1.0);
   EXPECT_FALSE(s.samples.empty());
