@@ -10,6 +10,7 @@
 #include "calibration/fit/calibration_report.h"
 #include "calibration/instrument/instrument_reader.h"
 #include "command.h"
+#include "config_file.h"
 #include "mpi_session.h"
 #include "paper/defaults.h"
 #include "progress.h"
@@ -65,8 +66,10 @@ void AddCalibrateCommand(CLI::App& app) {
   auto a = std::make_shared<CalibrateArgs>();
   auto* sub = app.add_subcommand("calibrate", "Fit bond parameters to measured force-time curves "
                                               "(Ceres), with standard errors and identifiability");
-  sub->add_option("--data", a->data, "Texture-analyser exports (TA.XT or Bluehill)")->required();
-  sub->add_option("--config", a->config, "TOML with [calibration] and [compression] tables")
+  sub->add_option("--data", a->data, "Texture-analyser exports (TA.XT or Bluehill; required)");
+  sub->add_option("--config", a->config,
+                  "TOML file: any of these options (key = value, long names without --, at the "
+                  "top or under [calibrate]) and [calibration] and [compression] tables")
       ->check(CLI::ExistingFile);
   sub->add_option("--block", a->block, "Block file (default: build the block of --seed)")
       ->check(CLI::ExistingFile);
@@ -86,14 +89,19 @@ void AddCalibrateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"staged", "curve"}));
   sub->add_flag("--polish", a->polish, "staged: finish with a whole-curve Levenberg-Marquardt fit");
   sub->add_option("--threads", a->threads, "Simulations run in parallel (0: default)");
-  sub->add_option("--out", a->out, "Output folder")->required();
-  sub->callback([a] {
+  sub->add_option("--out", a->out, "Output folder (required)");
+  sub->callback([a, sub] {
+    if (!a->config.empty())
+      bpmcal::ApplyConfigFile(sub, a->config, bpm::kCompressionConfigTables);
+    if (a->data.empty() || a->out.empty())
+      bpm::ThrowInput(std::string("calibrate: ") + (a->data.empty() ? "--data" : "--out") +
+                      " is required (on the command line or in the --config file)");
     bpm::CalibrationOptions o;
     o.start = a->start_bonds.empty() ? bpm::paper::Table1Bonds() : bpm::ReadBondFile(a->start_bonds);
     o.compression.method = bpm::CompressionMethod::kAccelerated;
     o.compression.speed_factor = bpm::kDefaultSpeedFactor;
     if (!a->config.empty()) {
-      o.compression = bpm::ReadCompressionConfig(a->config);
+      o.compression = bpm::ReadCompressionConfig(a->config, bpmcal::ConfigKeysOf(sub));
       bpm::ReadCalibrationConfig(a->config, &o);
     }
     if (a->fit != "all" || a->config.empty()) o.fit = ParseFitList(a->fit);

@@ -13,6 +13,7 @@
 #include "calibration/compression/synthetic_curve.h"
 #include "checkpoint_args.h"
 #include "command.h"
+#include "config_file.h"
 #include "paper/defaults.h"
 #include "progress.h"
 #include "util/atomic_file.h"
@@ -37,7 +38,9 @@ void AddCompressCommand(CLI::App& app) {
   auto a = std::make_shared<CompressArgs>();
   auto* sub = app.add_subcommand("compress", "Uniaxial compression of a fertilizer block between "
                                              "plates (TA.XT plus, 5 mm/min): force vs time");
-  sub->add_option("--config", a->config, "Compression config (TOML, [compression] table)")
+  sub->add_option("--config", a->config,
+                  "TOML file: any of these options (key = value, long names without --, at the "
+                  "top or under [compress]) and a [compression] table (docs/compression.md)")
       ->check(CLI::ExistingFile);
   sub->add_option("--bonds", a->bonds, "Bond parameters ([bonds] TOML; default: Table 1)")
       ->check(CLI::ExistingFile);
@@ -59,11 +62,16 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--reference", a->reference, "Run folder of an earlier compress (e.g. the "
                                                "explicit path): write comparison.json against it")
       ->check(CLI::ExistingDirectory);
-  sub->add_option("--out", a->out, "Output folder")->required();
+  sub->add_option("--out", a->out, "Output folder (required)");
   a->checkpoint.Add(sub);
-  sub->callback([a] {
-    bpm::CompressionOptions o = a->config.empty() ? bpm::CompressionOptions{}
-                                                  : bpm::ReadCompressionConfig(a->config);
+  sub->callback([a, sub] {
+    if (!a->config.empty())
+      bpmcal::ApplyConfigFile(sub, a->config, bpm::kCompressionConfigTables);
+    if (a->out.empty())
+      bpm::ThrowInput("compress: --out is required (on the command line or in the --config file)");
+    bpm::CompressionOptions o = a->config.empty()
+                                    ? bpm::CompressionOptions{}
+                                    : bpm::ReadCompressionConfig(a->config, bpmcal::ConfigKeysOf(sub));
     // The command line wins over the config file's method; without either: accelerated.
     const std::string method = a->method.empty() && a->config.empty() ? "accelerated" : a->method;
     if (method == "explicit") o.method = bpm::CompressionMethod::kExplicit;
@@ -74,6 +82,10 @@ void AddCompressCommand(CLI::App& app) {
     if (o.method == bpm::CompressionMethod::kAccelerated && o.speed_factor == 1.0)
       o.speed_factor = bpm::kDefaultSpeedFactor;
     if (a->speed_factor > 0) o.speed_factor = a->speed_factor;
+    if (a->max_displacement_mm > 0 && a->max_displacement_mm < 0.01)
+      bpm::ThrowInput("compress: --max-displacement " + std::to_string(a->max_displacement_mm) +
+                      " mm is less than 1 % of a granule; the option is in mm (2 mm is "
+                      "--max-displacement 2): metres typed as mm?");
     if (a->max_displacement_mm > 0) o.max_displacement = a->max_displacement_mm * 1e-3;
     if (a->threads > 0) o.threads = a->threads;
     std::string why;

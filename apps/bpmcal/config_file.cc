@@ -1,5 +1,6 @@
 #include "config_file.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -24,7 +25,17 @@ int LineOfKey(const std::string& text, const std::string& key) {
 
 }  // namespace
 
-void ApplyConfigFile(CLI::App* sub, const std::string& path) {
+std::vector<std::string> ConfigKeysOf(const CLI::App* sub) {
+  std::vector<std::string> keys = {sub->get_name()};
+  for (const CLI::Option* opt : sub->get_options()) {
+    const std::string name = opt->get_single_name();
+    if (!name.empty() && name != "help" && name != "config") keys.push_back(name);
+  }
+  return keys;
+}
+
+void ApplyConfigFile(CLI::App* sub, const std::string& path,
+                     const std::vector<std::string>& domain_tables) {
   std::ifstream in(path);
   if (!in) bpm::ThrowInput(path + ": cannot open config file");
   std::stringstream buffer;
@@ -40,10 +51,16 @@ void ApplyConfigFile(CLI::App* sub, const std::string& path) {
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // section markers
     const int line = LineOfKey(text, item.name);
-    if (!item.parents.empty() && !(item.parents.size() == 1 && item.parents[0] == sub->get_name()))
+    if (!item.parents.empty() && std::find(domain_tables.begin(), domain_tables.end(),
+                                           item.parents[0]) != domain_tables.end())
+      continue;  // the subcommand's own reader takes this table
+    if (!item.parents.empty() && !(item.parents.size() == 1 && item.parents[0] == sub->get_name())) {
+      std::string tables = "[" + sub->get_name() + "]";
+      for (const std::string& t : domain_tables) tables += ", [" + t + "]";
       bpm::ThrowInputAt(path, line, item.fullname(),
                         "unknown section (options go at the top or under [" + sub->get_name() +
-                            "])");
+                            "]; tables this subcommand reads: " + tables + ")");
+    }
     CLI::Option* opt = sub->get_option_no_throw("--" + item.name);
     if (!opt || item.name == "config" || item.name == "help")
       bpm::ThrowInputAt(path, line, item.name,

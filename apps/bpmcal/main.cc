@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "wait_policy.h"
 #include "util/error.h"
 #include "util/version.h"
 
@@ -39,6 +40,7 @@ std::vector<std::string> RecordedCommandLine() {
 }  // namespace bpmcal
 
 int main(int argc, char** argv) {
+  bpmcal::PreferYieldingOmpWait(argv);  // may run this program again, before any OpenMP work
   bpmcal::SetCommandLine(argc, argv);
   CLI::App app{
       "bpmcal: bonded-particle model calibration for agglomerated fertilizer and spiral "

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bond_model/laws/bond_parameters.h"
 #include "bond_model/step/cell_grid.h"
 #include "util/error.h"
 
@@ -91,9 +92,28 @@ void CheckOverlaps(const Scene& sc) {
 
 }  // namespace
 
+// The bonds' disk radius against the particles it would join (DiskRadiusSlip): a scene whose
+// [bonds] disk radius is 1000 x the granules' was written in the wrong unit.
+void CheckBondSize(const Scene& scene) {
+  if (!scene.has_bonds || scene.particles.empty()) return;
+  const BondParameters& b = scene.options.bonds;
+  if (b.disk_scale > 0.0) return;  // relative to the particles by definition
+  double r_min = scene.particles[0].radius, r_max = r_min;
+  for (const ParticleSpec& p : scene.particles) {
+    r_min = std::min(r_min, p.radius);
+    r_max = std::max(r_max, p.radius);
+  }
+  // The pair that makes the ratio most plausible: the disk may join the smallest or the largest.
+  const std::string big = DiskRadiusSlip(b.disk_radius, r_min, r_min);
+  const std::string small = DiskRadiusSlip(b.disk_radius, r_max, r_max);
+  if (!big.empty() && !small.empty())
+    ThrowInput(scene.path + ": [bonds] " + (b.disk_radius > r_max ? big : small));
+}
+
 void CheckSceneGeometry(const Scene& scene) {
   CheckDomain(scene);
   CheckOverlaps(scene);
+  CheckBondSize(scene);
 }
 
 }  // namespace bpm

@@ -1,6 +1,8 @@
 #include "bond_model/laws/bond_parameters.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 namespace bpm {
 namespace {
@@ -13,6 +15,20 @@ std::string UnitSuffix(const BondField& f) {
 
 double BondParameters::DiskRadius(double r_i, double r_j) const {
   return disk_scale > 0.0 ? disk_scale * std::min(r_i, r_j) : disk_radius;
+}
+
+std::string DiskRadiusSlip(double disk_radius, double r_i, double r_j) {
+  const double r = std::min(r_i, r_j);
+  const double ratio = disk_radius / r;
+  if (ratio <= kDiskRadiusSlip && ratio >= 1.0 / kDiskRadiusSlip) return "";
+  char m[300];
+  std::snprintf(m, sizeof m,
+                "bonds.disk_radius = %g m is %.3g x the sphere radius %g m (plausible: %g to %g "
+                "x); the file's lengths are in metres: was %s meant?",
+                disk_radius, ratio, r, 1.0 / kDiskRadiusSlip, kDiskRadiusSlip,
+                ratio > 1.0 ? (std::to_string(disk_radius * 1e-3) + " m (mm written as m)").c_str()
+                            : (std::to_string(disk_radius * 1e3) + " m (m written as mm)").c_str());
+  return m;
 }
 
 bool BondParametersValid(const BondParameters& b, std::string* error) {

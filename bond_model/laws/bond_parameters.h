@@ -23,6 +23,13 @@ struct BondParameters {
   double DiskRadius(double r_i, double r_j) const;
 };
 
+// A bond disk radius within [kDiskRadiusSlip^-1, kDiskRadiusSlip] x the smaller sphere radius is
+// plausible; outside it a unit slip is likely (mm written as m, or m as mm: a factor of 1000).
+// EDEM's bonded disks are 0.5-3 x the particle radius; the paper's is 2.27 x.
+inline constexpr double kDiskRadiusSlip = 20.0;
+// Empty when plausible; otherwise the message of an input error naming the likely slip.
+std::string DiskRadiusSlip(double disk_radius, double r_i, double r_j);
+
 // How a [bonds] table gives a field.
 enum class BondFieldPresence {
   kRequired,    // must be given

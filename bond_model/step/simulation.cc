@@ -86,6 +86,9 @@ int Simulation::AddBond(int i, int j) {
   b.i = i;
   b.j = j;
   b.disk_radius = options_.bonds.DiskRadius(p_.radius[i], p_.radius[j]);
+  if (const std::string slip = DiskRadiusSlip(b.disk_radius, p_.radius[i], p_.radius[j]);
+      !slip.empty())
+    ThrowInput(slip);
   const Vec3 d = p_.x[j] - p_.x[i];
   if (!(d.norm() > 0.0)) ThrowInput("bond between coincident particles");
   b.axis = d.normalized();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "bond_model/step/run_loop.h"
 #include "bond_model/step/simulation.h"
@@ -137,6 +138,15 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
                                  const CheckpointOptions& ckpt) {
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("compression options: " + error);
+  if (o.max_displacement >= block.height()) {
+    char m[300];
+    std::snprintf(m, sizeof m,
+                  "compression: the maximum displacement %.4g mm reaches the block's height "
+                  "%.4g mm (the platens would meet); --max-displacement and max_displacement_mm "
+                  "are in mm",
+                  1e3 * o.max_displacement, 1e3 * block.height());
+    ThrowInput(m);
+  }
   if (o.method == CompressionMethod::kQuasiStatic)
     return RunQuasiStaticCompression(block, bonds, o, QuasiStaticOptions{}, nullptr, progress);
   const auto wall_start = std::chrono::steady_clock::now();

@@ -5,16 +5,21 @@
 
 namespace bpm {
 
-CompressionOptions ReadCompressionConfig(const std::string& path) {
-  return ParseCompressionConfig(ParseTomlFile(path), path);
+CompressionOptions ReadCompressionConfig(const std::string& path,
+                                         const std::vector<std::string>& also_known) {
+  return ParseCompressionConfig(ParseTomlFile(path), path, also_known);
 }
 
-CompressionOptions ParseCompressionConfig(const toml::table& root, const std::string& path) {
-  RequireKnownTopLevel(root, path, {"compression", "bonds", "calibration", "block"});
+CompressionOptions ParseCompressionConfig(const toml::table& root, const std::string& path,
+                                          const std::vector<std::string>& also_known) {
+  std::vector<std::string> known = kCompressionConfigTables;
+  known.insert(known.end(), also_known.begin(), also_known.end());
+  RequireKnownTopLevel(root, path, known);
   CompressionOptions o;
+  // No [compression] table reads as an empty one: the same defaults (accelerated, 5 mm/min).
+  const toml::table empty;
   const toml::table* t = root["compression"].as_table();
-  if (!t) return o;
-  TomlTableReader r(*t, path, "[compression]");
+  TomlTableReader r(t ? *t : empty, path, "[compression]");
   const std::string method = r.String("method", "accelerated");
   if (method == "explicit") o.method = CompressionMethod::kExplicit;
   else if (method == "accelerated") o.method = CompressionMethod::kAccelerated;

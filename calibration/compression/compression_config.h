@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -19,8 +20,16 @@ namespace bpm {
 // 0.1 m/s. The rate check (docs/compression.md) measured the difference against half that speed.
 inline constexpr double kDefaultSpeedFactor = 1200.0;
 
-CompressionOptions ReadCompressionConfig(const std::string& path);
+// The tables a compression config may hold; any other top-level key or table is an error unless
+// the caller names it in `also_known` (bpmcal compress/calibrate pass their long option names and
+// their own table, which apps/bpmcal/config_file.h reads).
+inline const std::vector<std::string> kCompressionConfigTables = {"compression", "bonds",
+                                                                  "calibration", "block"};
+
+CompressionOptions ReadCompressionConfig(const std::string& path,
+                                         const std::vector<std::string>& also_known = {});
 // The same from a parsed file (`path` names it in messages).
-CompressionOptions ParseCompressionConfig(const toml::table& root, const std::string& path);
+CompressionOptions ParseCompressionConfig(const toml::table& root, const std::string& path,
+                                          const std::vector<std::string>& also_known = {});
 
 }  // namespace bpm

@@ -518,6 +518,28 @@ void CostProfiles(const CalibrationOptions& o, CurveObjective& obj, const BestPo
   }
 }
 
+// The adequacy verdict (adequacy.h). A fit that misses a curve determines nothing: every
+// parameter is marked so, with what to change.
+void JudgeFit(const CalibrationOptions& o, const std::vector<ForceCurve>& raw,
+              CalibrationSummary* s) {
+  s->adequacy = JudgeAdequacy(raw, s->measured, s->simulated, o.adequacy);
+  s->notes.insert(s->notes.begin(), s->adequacy.Verdict());
+  if (s->adequacy.adequate) return;
+  const bool rb_free = std::find(o.fit.begin(), o.fit.end(), BondParam::kDiskRadius) != o.fit.end();
+  const std::string suggestion =
+      rb_free ? "start the fit from a global stage (--global N), or add a test that loads the "
+                "bonds differently"
+              : "free the bond radius (--fit ...,rb): a block whose bond radius is not the start's "
+                "cannot be matched by the stiffness and strength alone; or add a second test";
+  for (FittedParameter& fp : s->parameters) {
+    fp.determined = false;
+    fp.reason = s->adequacy.Verdict().substr(std::string("INADEQUATE: ").size()) +
+                (fp.reason.empty() ? "" : "; also: " + fp.reason);
+    fp.suggestion = suggestion;
+  }
+  s->notes.push_back("no parameter is determined by an inadequate fit; suggestion: " + suggestion);
+}
+
 }  // namespace
 
 CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<ForceCurve>& measured_in,
@@ -568,6 +590,7 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   Identify(&s, u.cov);
   if (o.profiles) CostProfiles(o, obj, best, progress, &s);
   s.simulated = obj.SimulatedCurves(best.theta);
+  JudgeFit(o, measured, &s);
   s.evaluations = obj.evaluations() + staged.evaluations;
   s.failed_evaluations = obj.failures() + staged.failed;
   for (const auto& note : obj.failure_notes()) s.notes.push_back("failed evaluation: " + note);
@@ -597,6 +620,7 @@ std::string CalibrationSummary::FullReport() const {
                   p.std_error, 100 * p.relative_error, p.determined ? "yes" : "NO");
     s << line;
   }
+  s << "model adequacy: " << adequacy.Verdict() << "\n";
   s << "Jacobian rank " << jacobian_rank << " of " << parameters.size() << ", condition number "
     << condition_number << "\n";
   s << "correlation:\n" << correlation << "\n";

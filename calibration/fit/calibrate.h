@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "calibration/block/block.h"
+#include "calibration/fit/adequacy.h"
 #include "calibration/compression/compression.h"
 #include "calibration/fit/bond_parameter_space.h"
 #include "calibration/fit/parallel_map.h"
@@ -54,6 +55,7 @@ struct CalibrationOptions {
   std::uint64_t seed = 1;                        // global stage samples
   bool profiles = true;                          // cost slices along each fitted parameter
   std::vector<double> profile_offsets = {-0.3, -0.1, 0.1, 0.3};  // in ln(p)
+  AdequacyLimits adequacy;                       // when the fitted curves count as reproduced
   int threads = 0;                               // evaluations run in parallel (0: default)
   // How batches of simulations run: empty = OpenMP threads (`threads`); the CLI sets one that
   // spreads them over MPI ranks under mpirun (parallel_map.h).
@@ -92,6 +94,9 @@ struct CalibrationSummary {
   std::vector<std::string> stages;           // what each stage of a staged fit found
   std::vector<ForceCurve> measured;          // as fitted (after trigger)
   std::vector<ForceCurve> simulated;         // at the optimum, on the grid
+  // Whether the fitted set reproduces each curve (adequacy.h). When it does not, no parameter
+  // is reported determined: the error bars would describe a model that is not the data's.
+  Adequacy adequacy;
   std::string BriefReport() const;
   std::string FullReport() const;
 };

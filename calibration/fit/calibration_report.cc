@@ -1,5 +1,6 @@
 #include "calibration/fit/calibration_report.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -59,6 +60,16 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
   }
   j["correlation"] = corr;
   j["notes"] = s.notes;
+  nlohmann::json curves = nlohmann::json::array();
+  for (const CurveAdequacy& c : s.adequacy.curves)
+    curves.push_back({{"name", c.name}, {"peak_N", c.peak_N},
+                      {"simulated_peak_N", c.simulated_peak_N}, {"rms_of_peak", c.rms},
+                      {"peak_error", c.peak},
+                      {"post_peak_rms_of_peak", std::isfinite(c.post_peak) ? c.post_peak : -1.0},
+                      {"noise_of_peak", c.noise}, {"reproduced", c.reproduced}});
+  j["adequacy"] = {{"adequate", s.adequacy.adequate}, {"verdict", s.adequacy.Verdict()},
+                   {"rms_limit", s.adequacy.limits.rms}, {"peak_limit", s.adequacy.limits.peak},
+                   {"curves", curves}};
   nlohmann::json all;
   for (BondParam p : kAllBondParams) all[Name(p)] = Get(s.fitted, p);
   j["bonds"] = all;

@@ -495,6 +495,13 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
   s.spheres = sim.particles().size();
   s.bonds_formed = static_cast<int>(sim.bonds().size());
   CheckTimeStep(o, sim, &s);
+  if (o.speed_rpm < 0.0) {  // allowed (DischargeOptions): a reversal, said once and recorded
+    const std::string w = "speed " + std::to_string(o.speed_rpm) +
+                          " r/min: the wheel turns in reverse, its top moving away from the "
+                          "outlet side (+y); a negative --speed means a reversed wheel";
+    s.warnings.push_back(w);
+    if (o.log) o.log("warning: " + w);
+  }
   std::unique_ptr<RunWriter> writer = MakeFrameWriter(o);
 
   DischargeLoopState loop;

@@ -34,7 +34,7 @@ namespace bpm {
 BondParameters ReadBondTable(const std::string& path);
 
 struct DischargeOptions {
-  double speed_rpm = 21.0;                             // r/min, wheel speed (paper optimum 21)
+  double speed_rpm = 21.0;  // r/min, wheel speed (paper optimum 21); < 0: reversed (warned)
   GrooveSection section = GrooveSection::kScoop;       // groove section (optimum: scoop)
   double rise_angle_deg = 70.0;                        // deg, spiral rise angle (optimum 70)
   int blocks = 20;                                     // number of block copies dropped

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "bond_model/io/bond_table.h"
+#include "bond_model/step/simulation.h"
+#include "paper/defaults.h"
 #include "util/error.h"
 #include "util/toml_reader.h"
 
@@ -69,6 +71,34 @@ TEST(BondParametersValid, NamesTheFieldItsBoundAndUnit) {
   b.creation_time = -1.0;
   EXPECT_FALSE(BondParametersValid(b, &why));
   EXPECT_EQ(why, "bonds.creation_time must be >= 0 s");
+}
+
+TEST(DiskRadiusSlip, NamesAMillimetreWrittenAsAMetreEitherWayAndPassesThePapersBond) {
+  const double r = 1.1005e-3;  // the paper's granule radius
+  EXPECT_EQ(DiskRadiusSlip(2.5e-3, r, r), "");  // Table 1: 2.27 x
+  const std::string mm_as_m = DiskRadiusSlip(2.5, r, r);
+  EXPECT_NE(mm_as_m.find("mm written as m"), std::string::npos) << mm_as_m;
+  EXPECT_NE(mm_as_m.find("0.0025"), std::string::npos) << mm_as_m;
+  const std::string m_as_mm = DiskRadiusSlip(2.5e-6, r, r);
+  EXPECT_NE(m_as_mm.find("m written as mm"), std::string::npos) << m_as_mm;
+}
+
+TEST(Simulation, AddBondRefusesADiskRadiusInTheWrongUnit) {
+  SimulationOptions o;
+  o.bonds.disk_radius = 2.5;  // mm typed where metres belong
+  Simulation sim(paper::Materials(), o);
+  ParticleSpec a, b;
+  a.radius = b.radius = 1.1e-3;
+  b.position = Vec3(2.2e-3, 0.0, 0.0);
+  sim.AddParticle(a);
+  sim.AddParticle(b);
+  try {
+    sim.AddBond(0, 1);
+    FAIL() << "expected an input error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kInput);
+    EXPECT_NE(std::string(e.what()).find("disk_radius"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BondParametersJson, HoldsEveryFieldAndBreakable) {

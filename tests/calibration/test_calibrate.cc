@@ -63,6 +63,7 @@ TEST(Calibrate, RecoversNormalStiffnessFromTheElasticPartStartingOffByTwoEitherW
     EXPECT_NEAR(s.parameters[0].value / truth.normal_stiffness_per_area, 1.0, 0.05) << s.FullReport();
     EXPECT_LT(s.final_cost, 0.01 * s.initial_cost);
     EXPECT_TRUE(s.parameters[0].determined) << s.FullReport();
+    EXPECT_TRUE(s.adequacy.adequate) << s.FullReport();
     EXPECT_GT(s.parameters[0].std_error, 0.0);
   }
 }
