@@ -20,7 +20,7 @@ struct DischargeArgs {
   std::string config, bonds, block, section = "scoop", out;
   double speed = 21.0, angle = 70.0, duration = 10.0, dt = 2e-6, ground_speed = 0.75;
   double zone_length = 0.2, zone_start = 0.0, drop_speed = 0.6, output_interval = 0.05;
-  double fill_mass_g = 0.0, fill_rate_g_per_s = 1e3 * bpm::FeedOptions{}.fill_rate;
+  double fill_mass_g = 0.0, fill_time = bpm::FeedOptions{}.fill_time;
   double block_time = bpm::FeedOptions{}.block_time;
   bool blocks_at_start = false;
   int blocks = 20, threads = 0, zones = 10, snapshots = 10;
@@ -63,7 +63,7 @@ void RunDischargeCommand(CLI::App* sub, const DischargeArgs& a) {
   o.zones = {a.zones, a.zone_length, a.zone_start};
   o.block_drop_speed = a.drop_speed;
   o.feed.fill_mass = 1e-3 * a.fill_mass_g;
-  o.feed.fill_rate = 1e-3 * a.fill_rate_g_per_s;
+  o.feed.fill_time = a.fill_time;
   o.feed.block_time = a.block_time;
   o.feed.blocks_at_start = a.blocks_at_start;
   o.output_interval = a.output_interval;
@@ -121,7 +121,9 @@ void AddDischargeCommand(CLI::App& app) {
                   "Loose granules (the block's granule size) fed into the box, g; 0: the blocks "
                   "alone")
       ->capture_default_str();
-  sub->add_option("--fill-rate", a->fill_rate_g_per_s, "Rate at which the fill is created, g/s")
+  sub->add_option("--fill-time", a->fill_time,
+                  "The fill is created evenly from t = 0 to this time, s (default: twice the "
+                  "block time, so the blocks fall among the granules)")
       ->capture_default_str();
   sub->add_option("--block-time", a->block_time,
                   "When the blocks are created above the box, s (the paper: 0.12)")

@@ -32,7 +32,7 @@ std::string DischargeRunKey(const DischargeOptions& o) {
       .Add("zones", {o.zones.count, o.zones.length, o.zones.start})
       .Add("seed", o.seed)
       .Add("block_drop_speed", o.block_drop_speed)
-      .Add("feed", {o.feed.fill_mass, o.feed.fill_rate, o.feed.block_time, o.feed.blocks_at_start,
+      .Add("feed", {o.feed.fill_mass, o.feed.fill_time, o.feed.block_time, o.feed.blocks_at_start,
                     o.feed.region_gap, o.feed.region_height, o.feed.check_interval,
                     o.feed.attempts})
       .Add("output_interval", o.output_interval)

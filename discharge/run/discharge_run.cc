@@ -330,7 +330,7 @@ Manifest DischargeManifest(const DischargeOptions& o) {
                   {"zone_start_m", o.zones.start},
                   {"block_drop_speed_m_per_s", o.block_drop_speed},
                   {"fill_mass_g", 1e3 * o.feed.fill_mass},
-                  {"fill_rate_g_per_s", 1e3 * o.feed.fill_rate},
+                  {"fill_time_s", o.feed.fill_time},
                   {"block_time_s", o.feed.block_time},
                   {"blocks_at_start", o.feed.blocks_at_start}, {"grooves", o.wheel.grooves},
                   {"groove_depth_m", o.wheel.groove_depth},

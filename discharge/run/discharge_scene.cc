@@ -175,7 +175,7 @@ void AddFeed(const DischargeOptions& o, const WheelOptions& wheel, const Dischar
   for (double m : sim.particles().mass) block_mass += m;
   CheckFeedFits(o, wheel, block_mass);
 
-  // The fill: granules of the block's mean size, due at the fill rate from t = 0.
+  // The fill: granules of the block's mean size, due evenly over [0, fill_time].
   const double density = sim.materials().material(urea).density;
   const double r = shape.mean_radius;
   const double m_granule = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -195,11 +195,11 @@ void AddFeed(const DischargeOptions& o, const WheelOptions& wheel, const Dischar
   // The factory's items in order of due time: the fill granules due before the blocks, the
   // blocks, the rest of the fill.
   const std::vector<double> one_radius{r};
+  auto due = [&](int k) { return fill > 1 ? o.feed.fill_time * k / (fill - 1) : 0.0; };
   int next_fill = 0;
   auto add_fill_until = [&](double t) {
-    for (; next_fill < fill && next_fill * m_granule / o.feed.fill_rate <= t; ++next_fill)
-      sc->feed.Add(next_fill * m_granule / o.feed.fill_rate, sc->block_spheres + next_fill,
-                   {Vec3::Zero()}, one_radius);
+    for (; next_fill < fill && due(next_fill) <= t; ++next_fill)
+      sc->feed.Add(due(next_fill), sc->block_spheres + next_fill, {Vec3::Zero()}, one_radius);
   };
   if (factory) {
     add_fill_until(o.feed.block_time);

@@ -16,8 +16,8 @@ bool FeedOptions::IsValid(std::string* error) const {
   };
   if (!(fill_mass >= 0.0) || !std::isfinite(fill_mass))
     return fail("fill mass: must be >= 0 g, got " + std::to_string(1e3 * fill_mass) + " g");
-  if (!(fill_rate > 0.0) || !std::isfinite(fill_rate))
-    return fail("fill rate: must be > 0 g/s, got " + std::to_string(1e3 * fill_rate) + " g/s");
+  if (!(fill_time >= 0.0) || !std::isfinite(fill_time))
+    return fail("fill time: must be >= 0 s, got " + std::to_string(fill_time) + " s");
   if (!(block_time >= 0.0) || !std::isfinite(block_time))
     return fail("block time: must be >= 0 s, got " + std::to_string(block_time) + " s");
   if (!(region_gap >= 0.0)) return fail("feed region gap: must be >= 0 m");
@@ -152,12 +152,11 @@ int FeedFactory::Create(Simulation& sim, std::vector<std::uint8_t>* state) {
         (x.array() < (region_.hi.array() + margin)).all())
       grid.Insert(j, x);
   }
-  // A try gives up after this many items found no place: the region is full for now.
-  constexpr int kMaxMisses = 8;
-  int created = 0, misses = 0;
+  // In order of due time: the first item that finds no place ends the try (those after it
+  // wait with it).
+  int created = 0;
   const Vec3 down = -speed_ * Vec3::UnitZ();
-  for (std::size_t k = first; k < items_.size() && items_[k].due <= t && misses < kMaxMisses;
-       ++k) {
+  for (std::size_t k = first; k < items_.size() && items_[k].due <= t; ++k) {
     const Item& it = items_[k];
     if ((*state)[it.first] != kWaiting) continue;
     const Vec3 lo = region_.lo + Vec3::Constant(it.reach);
@@ -176,8 +175,8 @@ int FeedFactory::Create(Simulation& sim, std::vector<std::uint8_t>* state) {
       }
       placed = true;
     }
-    if (placed) ++created;
-    else ++misses;
+    if (!placed) break;
+    ++created;
   }
   return created;
 }

@@ -4,7 +4,8 @@
 // the fertilizer box, moving down at the feed speed (paper 2.4.2: blocks generated at t = 0.12 s,
 // falling at 0.6 m/s). An item is created only where none of its spheres overlaps a sphere in
 // play; one that finds no free place waits for the next try, as a factory does when its region
-// is full.
+// is full, and so do the items due after it: items are created in order of due time, so blocks
+// due in the middle of a fill lie among its granules, not on top of them.
 //
 // Deterministic for any thread count and across checkpoint/resume: the tries happen at fixed step
 // counts, the places tried are a hash of (seed, item, try, attempt) rather than a random stream
@@ -23,7 +24,8 @@ namespace bpm {
 
 struct FeedOptions {
   double fill_mass = 0.0;        // kg of loose granules (the block's mean granule size); 0: none
-  double fill_rate = 1.0;        // kg/s, the fill factory's rate; it starts at t = 0
+  double fill_time = 0.24;       // s, the fill is due evenly over [0, fill_time]: twice the
+                                 // block time, so the blocks fall in the middle of it
   double block_time = 0.12;      // s, the blocks are due (paper Fig. 9a: generated at 0.12 s)
   bool blocks_at_start = false;  // blocks laid in the hopper at t = 0 instead (a lattice)
   double region_gap = 0.005;     // m, the factory region's floor above the box's rim

@@ -134,7 +134,7 @@ void CopyBlockAndBonds(const fs::path& dir) {
 TEST(CheckpointDischarge, KilledAndResumedRunWritesTheSameFilesAsAnUninterruptedOne) {
   const std::string args =
       "discharge --bonds bonds.toml --block block.h5 --blocks 1 --duration 0.02 "
-      "--fill-mass 1 --fill-rate 100 --block-time 0.004 "  // the feed factory at work throughout
+      "--fill-mass 1 --fill-time 0.01 --block-time 0.004 "  // the feed factory at work throughout
       "--output-interval 0.002 --threads 1 --seed 5 --out out --checkpoint-every 1000";
   KillResumeAndCompare("discharge", args, args + " --resume out/checkpoint", "out",
                        CopyBlockAndBonds,

@@ -87,8 +87,8 @@ TEST(DischargeScene, BlocksStartInTheBoxWithoutOverlapAndBonded) {
 
 TEST(DischargeRun, EverySphereIsAccountedFor) {
   DischargeOptions o = Small(2, 0.02);
-  o.feed.fill_mass = 1e-3;  // 136 loose granules, created from t = 0 at 0.1 kg/s (10 ms)
-  o.feed.fill_rate = 0.1;
+  o.feed.fill_mass = 1e-3;  // 136 loose granules, created from t = 0 over 10 ms
+  o.feed.fill_time = 0.01;
   const DischargeSummary s = RunDischarge(o);
   EXPECT_EQ(s.census.total(), s.spheres);
   EXPECT_EQ(s.fill_granules, s.spheres - 2 * ReadDischargeBlock(kBlock).size());

@@ -33,7 +33,7 @@ TEST(FeedFactory, CreatesTheFillAndTheBlocksWhenDueWithoutOverlapAtTheFeedSpeed)
   o.blocks = 2;
   o.threads = 1;
   o.feed.fill_mass = 2e-3;   // 272 granules of 7.4 mg
-  o.feed.fill_rate = 0.1;    // due over the first 20 ms
+  o.feed.fill_time = 0.02;   // due over the first 20 ms (0.1 kg/s)
   o.feed.block_time = 0.01;
   DischargeScene sc = BuildDischargeScene(o, ReadDischargeBlock(kBlock));
   Simulation& sim = *sc.sim;
@@ -59,8 +59,8 @@ TEST(FeedFactory, CreatesTheFillAndTheBlocksWhenDueWithoutOverlapAtTheFeedSpeed)
     // Nothing is created before it is due: the fill's k-th granule at k m / rate.
     int fill_in = 0;
     for (int i = sc.block_spheres; i < n; ++i) fill_in += state[i] != kWaiting ? 1 : 0;
-    const double m = sim.particles().mass[sc.block_spheres];
-    EXPECT_LE(fill_in, static_cast<int>(t * o.feed.fill_rate / m) + 1) << "t = " << t;
+    const int fill = n - sc.block_spheres;
+    EXPECT_LE(fill_in, static_cast<int>(t / o.feed.fill_time * (fill - 1)) + 1) << "t = " << t;
   }
   EXPECT_GE(tries_that_created, 10);
   EXPECT_GE(first_block, o.feed.block_time);
@@ -123,7 +123,7 @@ TEST(FeedFactory, OneAndTwoThreadsCreateAndMoveTheSameBits) {
   o.block_file = kBlock;
   o.blocks = 3;  // 546 block spheres + 136 fill: above kParallelMin
   o.feed.fill_mass = 1e-3;
-  o.feed.fill_rate = 0.2;
+  o.feed.fill_time = 0.005;
   o.feed.block_time = 0.002;
   o.duration = 0.01;
   o.snapshots = 0;
