@@ -8,6 +8,7 @@
 
 #include "calibration/block/block.h"
 #include "calibration/compression/compression.h"
+#include "calibration/compression/synthetic_curve.h"
 #include "calibration/fit/adequacy.h"
 #include "calibration/fit/calibrate.h"
 #include "paper/defaults.h"
@@ -87,12 +88,8 @@ TEST(Calibrate, AFitThatMissesTheCurveDeterminesNothing) {
   c.speed_factor = 1200;
   c.max_displacement = 0.3e-3;
   const BondParameters truth = paper::Table1Bonds();
-  const CompressionResult r = RunCompression(block, truth, c);
-  ForceCurve curve;
-  curve.name = "elastic part";
-  curve.time_s = r.time_s;
-  curve.displacement_m = r.displacement_m;
-  curve.force_N = r.force_N;
+  // No noise; the instrument's 0.1 g rounding only.
+  const ForceCurve curve = NoisyCurve(RunCompression(block, truth, c), 0.0, 1, "elastic part");
   CalibrationOptions o;
   o.strategy = CalibrationStrategy::kCurve;
   o.fit = {BondParam::kNormalStiffness};
