@@ -1,5 +1,6 @@
 // bpmcal calibrate: fit bond parameters to texture-analyser curves; bpmcal validate: compare a
 // calibration with the paper's Table 1.
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -36,6 +37,7 @@ std::vector<bpm::BondParam> ParseFitList(const std::string& s) {
   for (std::string item; std::getline(ss, item, ',');) {
     auto p = bpm::ParseBondParam(item);
     if (!p) bpm::ThrowInput("--fit: unknown parameter name '" + item + "' (expected one of "
+                            "sn, st, sigma, tau, rb or their long names "
                             "normal_stiffness_per_area, shear_stiffness_per_area, "
                             "critical_normal_stress, critical_shear_stress, disk_radius)");
     out.push_back(*p);
@@ -77,7 +79,11 @@ void AddCalibrateCommand(CLI::App& app) {
   sub->add_option("--start", a->start_bonds, "Start values ([bonds] TOML; default: Table 1)")
       ->check(CLI::ExistingFile);
   sub->add_option("--start-scale", a->start_scale, "Multiply start values, e.g. sn=2,rb=0.5");
-  sub->add_option("--fit", a->fit, "Parameters to fit: all, or a comma list")->capture_default_str();
+  sub->add_option("--fit", a->fit,
+                  "Parameters to fit: all, or a comma list of sn (normal stiffness), st (shear "
+                  "stiffness), sigma (critical normal stress), tau (critical shear stress), rb "
+                  "(bond disk radius)")
+      ->capture_default_str();
   sub->add_option("--global", a->global, "Latin-hypercube samples before the local fit (0: none)");
   sub->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations");
   sub->add_option("--speed-factor", a->speed_factor, "Accelerated platen speed multiplier");
@@ -116,7 +122,10 @@ void AddCalibrateCommand(CLI::App& app) {
     o.threads = a->threads;
     std::string why;
     if (!o.IsValid(&why)) bpm::ThrowInput("calibration: " + why);
-    // Everything is read and checked before the first simulation.
+    // Everything is read and checked before the first simulation, the output folder included:
+    // a fit of minutes must not end on a path it cannot write.
+    if (std::filesystem::exists(a->out) && !std::filesystem::is_directory(a->out))
+      bpm::ThrowInput("calibrate: --out " + a->out + " exists and is not a folder");
     bpm::ReaderOptions ro;
     ro.force_unit = a->force_unit;
     std::vector<bpm::ForceCurve> curves;

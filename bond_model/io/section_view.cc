@@ -176,15 +176,20 @@ std::string SectionSnapshotSvg(const Simulation& sim, const std::vector<SectionV
       }
       s << "\"/>\n";
     }
-    for (int i = 0; i < p.size(); ++i) {
-      if (!p.active[i]) continue;
-      const char* color =
-          intact[i] == 0 ? kFreed : kPalette[(p.group[i] < 0 ? 0 : p.group[i]) % 10];
-      std::snprintf(buf, sizeof buf,
-                    "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"%.1f\" fill=\"%s\" fill-opacity=\"0.45\"/>",
-                    X(p.x[i][v.horizontal_axis]), Y(p.x[i][v.vertical_axis]), p.radius[i] * ppm,
-                    color);
-      s << buf;
+    // The freed granules first and the bonded ones over them, so that blocks buried in a loose
+    // fill stay in sight.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int i = 0; i < p.size(); ++i) {
+        if (!p.active[i] || (intact[i] != 0) != (pass == 1)) continue;
+        const char* color =
+            intact[i] == 0 ? kFreed : kPalette[(p.group[i] < 0 ? 0 : p.group[i]) % 10];
+        std::snprintf(buf, sizeof buf,
+                      "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"%.1f\" fill=\"%s\" "
+                      "fill-opacity=\"%s\"/>",
+                      X(p.x[i][v.horizontal_axis]), Y(p.x[i][v.vertical_axis]),
+                      p.radius[i] * ppm, color, pass == 0 ? "0.45" : "0.8");
+        s << buf;
+      }
     }
     for (const SectionMarker& m : overlay.markers) {
       std::snprintf(buf, sizeof buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2.5\" fill=\"%s\"/>",
