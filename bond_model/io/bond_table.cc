@@ -40,6 +40,15 @@ bool Written(const BondField& f, const BondParameters& b) {
 }  // namespace
 
 BondParameters ReadBondTable(const toml::table& t, const std::string& file) {
+  // Unknown keys first: a misspelt disk_radius would otherwise be reported as a missing one.
+  for (const auto& [k, node] : t) {
+    const std::string key(k.str());
+    bool known = key == kBondBreakableKey;
+    for (const BondField& f : kBondFields) known = known || key == f.key;
+    if (!known)
+      ThrowInputAt(file, static_cast<int>(node.source().begin.line), "[bonds] " + key,
+                   "unknown key");
+  }
   TomlTableReader r(t, file, "[bonds]");
   int disk_fields_given = 0;
   for (const BondField& f : kBondFields)

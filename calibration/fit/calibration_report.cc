@@ -117,16 +117,23 @@ std::string ValidateAgainstTable1(const std::string& path) {
     } catch (const std::exception& e) {
       ThrowInput(path + ": not valid JSON: " + e.what());
     }
-    if (!j.contains("bonds")) ThrowInput(path + ": no \"bonds\" object (is it a bpmcal report.json?)");
-    for (auto& [k, v] : j["bonds"].items()) value[k] = v.get<double>();
+    if (!j.contains("bonds") || !j["bonds"].is_object())
+      ThrowInput(path + ": no \"bonds\" object (is it a bpmcal report.json?)");
+    for (auto& [k, v] : j["bonds"].items()) {
+      if (!ParseBondParam(k)) ThrowInput(path + ": bonds." + k + ": unknown bond parameter");
+      if (!v.is_number()) ThrowInput(path + ": bonds." + k + ": expected a number");
+      value[k] = v.get<double>();
+    }
     if (j.contains("parameters"))
-      for (auto& p : j["parameters"]) err[p["name"].get<std::string>()] = p["std_error"].get<double>();
+      for (auto& p : j["parameters"])  // a null error (not estimable) is left out
+        if (p.contains("name") && p["name"].is_string() && p.contains("std_error") &&
+            p["std_error"].is_number())
+          err[p["name"].get<std::string>()] = p["std_error"].get<double>();
   } else {
+    // The strict [bonds] reader: an unknown or misspelt key is an input error.
+    const BondParameters read = ReadBondFile(path);
+    for (BondParam p : kAllBondParams) value[Name(p)] = Get(read, p);
     const toml::table root = ParseTomlFile(path);
-    const toml::table* b = root["bonds"].as_table();
-    if (!b) ThrowInputAt(path, 1, "[bonds]", "required table is missing");
-    for (auto& [k, v] : *b)
-      if (auto x = v.value<double>()) value[std::string(k.str())] = *x;
     if (const toml::table* c = root["calibration"].as_table())
       for (auto& [k, v] : *c) {
         std::string key(k.str());
@@ -147,10 +154,15 @@ std::string ValidateAgainstTable1(const std::string& path) {
     }
     char line[220];
     const auto e = err.find(Name(p));
-    const double se = e == err.end() ? NAN : e->second;
-    std::snprintf(line, sizeof line, "%-28s %11.4g %12.4g %+9.2f %%  %10.3g  %8.2f\n", Name(p), ref,
-                  it->second, 100.0 * (it->second - ref) / ref, se,
-                  std::abs(it->second - ref) / se);
+    if (e == err.end()) {  // not fitted (or no error bar): kept at its start value
+      std::snprintf(line, sizeof line, "%-28s %11.4g %12.4g %+9.2f %%  %10s  %8s\n", Name(p), ref,
+                    it->second, 100.0 * (it->second - ref) / ref, "fixed", "-");
+    } else {
+      const double se = e->second;
+      std::snprintf(line, sizeof line, "%-28s %11.4g %12.4g %+9.2f %%  %10.3g  %8.2f\n", Name(p),
+                    ref, it->second, 100.0 * (it->second - ref) / ref, se,
+                    std::abs(it->second - ref) / se);
+    }
     s << line;
   }
   return s.str();

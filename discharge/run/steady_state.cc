@@ -63,10 +63,6 @@ SteadyDischarge FindSteadyDischarge(const std::vector<double>& time,
   s.mass_flow = cut.mean;
   s.mass_per_revolution = cut.mean * 60.0 / std::abs(speed_rpm);
   s.revolutions = (t_end - s.start_time) * std::abs(speed_rpm) / 60.0;
-  if (s.revolutions < 1.0) {
-    s.note = "less than one revolution after the transient";
-    return s;
-  }
   s.reached = true;
   const double first = ground_speed * s.start_time;
   const double steps = std::max(0.0, std::ceil((first - zones.start) / zones.length - 1e-9));

@@ -7,6 +7,8 @@
 // size 5): the flow samples are averaged in batches of 5 and the cut d* is the one that
 // minimises the standard error of the mean of what remains, sum_{i>d} (b_i - b_bar_d)^2 /
 // (k - d)^2. A cut in the second half of the series means the run never settled: no steady state.
+// The mean after the cut may span less than a revolution; `revolutions` says how many it spans
+// (a spiral wheel's flow varies little within one, which is what the spiral is for).
 #pragma once
 
 #include <string>
