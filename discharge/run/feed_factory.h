@@ -62,8 +62,6 @@ class FeedFactory {
 
   int items() const { return static_cast<int>(items_.size()); }
   int waiting(const std::vector<std::uint8_t>& state) const;  // items not yet created
-  const FeedRegion& region() const { return region_; }
-  double speed() const { return speed_; }
 
  private:
   struct Item {
