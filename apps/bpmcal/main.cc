@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "bond_model/io/hdf5_exit.h"
 #include "command.h"
 #include "wait_policy.h"
 #include "util/error.h"
@@ -60,10 +61,11 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   } catch (const bpm::Error& e) {
     std::cerr << "bpmcal: error: " << e.what() << "\n";
-    return e.exit_code();
+    return bpm::EndProcess(e.exit_code());
   } catch (const std::exception& e) {
     std::cerr << "bpmcal: error: " << e.what() << "\n";
-    return 1;
+    return bpm::EndProcess(1);
   }
-  return 0;
+  // A write failure whose error was handled still leaves HDF5 unable to shut down cleanly.
+  return bpm::EndProcess(0);
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bond_model/io/hdf5_file.h"
 #include "bond_model/io/hdf5_io.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -134,21 +135,30 @@ void CheckpointData::Write(const std::filesystem::path& path) const {
   h5::QuietErrors();
   WriteAtomically(path, [&](const std::filesystem::path& tmp) {
     try {
-      H5::H5File file(tmp.string(), H5F_ACC_TRUNC);
+      h5::WritableFile file(tmp, H5F_ACC_TRUNC);
       h5::SetAttribute(file, "format", std::string(kFormat));
       h5::SetAttribute(file, "format_version", kFormatVersion);
-      H5::Group d = h5::CreateGroup(file, "/doubles"), i = h5::CreateGroup(file, "/ints"),
-                s = h5::CreateGroup(file, "/strings");
-      for (const auto& [k, v] : doubles_) h5::WriteDoubles(d, k, v);
-      for (const auto& [k, v] : ints_) {
-        const hsize_t n = v.size();
-        H5::DataSet ds = i.createDataSet(k, H5::PredType::NATIVE_LLONG, H5::DataSpace(1, &n),
-                                          h5::TimelessDatasetProperties());
-        if (n > 0) ds.write(v.data(), H5::PredType::NATIVE_LLONG);
+      {  // the groups close before the file does, so that Close() is the real close
+        H5::Group d = h5::CreateGroup(file, "/doubles"), i = h5::CreateGroup(file, "/ints"),
+                  s = h5::CreateGroup(file, "/strings");
+        // No `units` per dataset: state.h5 is a restart file read back by bpmcal alone, its
+        // keys put by the modules that own the state (docs/output.md lists what they hold).
+        for (const auto& [k, v] : doubles_) {
+          const hsize_t n = v.size();
+          H5::DataSet ds = d.createDataSet(k, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &n),
+                                           h5::TimelessDatasetProperties());
+          if (n > 0) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
+        }
+        for (const auto& [k, v] : ints_) {
+          const hsize_t n = v.size();
+          H5::DataSet ds = i.createDataSet(k, H5::PredType::NATIVE_LLONG, H5::DataSpace(1, &n),
+                                           h5::TimelessDatasetProperties());
+          if (n > 0) ds.write(v.data(), H5::PredType::NATIVE_LLONG);
+        }
+        for (const auto& [k, v] : strings_) WriteStrings(s, k, v);
       }
-      for (const auto& [k, v] : strings_) WriteStrings(s, k, v);
       h5::SetAttribute(file, "complete", 1LL);
-      file.close();
+      file.Close();
     } catch (const H5::Exception& e) {
       ThrowIo("cannot write the checkpoint " + path.string() + ": " + e.getDetailMsg());
     }
