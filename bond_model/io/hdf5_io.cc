@@ -32,12 +32,17 @@ hsize_t Elements(const std::vector<hsize_t>& dims) {
 
 template <class T>
 void Write(const H5::Group& g, const std::string& name, const std::vector<T>& data,
-           const std::vector<hsize_t>& dims) {
+           const std::vector<hsize_t>& dims, const std::string& units) {
   if (Elements(dims) != data.size())
     throw Error(ErrorCategory::kInternal, "hdf5: shape of '" + name + "' does not match its data");
+  if (units.empty())
+    throw Error(ErrorCategory::kInternal, "hdf5: dataset '" + name + "' written without a unit");
   H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
   H5::DataSet ds = g.createDataSet(name, NativeType<T>(), space, TimelessDatasetProperties());
   if (!data.empty()) ds.write(data.data(), NativeType<T>());
+  SetAttribute(ds, "units", units);
+  // Closed here, where a failure (a full disk) throws, not in the destructor, which would print.
+  ds.close();
 }
 
 template <class T>
@@ -55,6 +60,7 @@ void SetScalar(const H5::H5Object& obj, const std::string& name, const T& value)
   if (obj.attrExists(name)) obj.removeAttr(name);
   H5::Attribute a = obj.createAttribute(name, NativeType<T>(), H5::DataSpace(H5S_SCALAR));
   a.write(NativeType<T>(), &value);
+  a.close();
 }
 
 template <class T>
@@ -87,23 +93,28 @@ H5::Group CreateGroup(const H5::H5Location& parent, const std::string& name) {
 }
 
 void WriteDoubles(const H5::Group& g, const std::string& name, const std::vector<double>& data,
-                  const std::vector<hsize_t>& dims) {
-  Write(g, name, data, dims);
+                  const std::vector<hsize_t>& dims, const std::string& units) {
+  Write(g, name, data, dims, units);
 }
 void WriteInts(const H5::Group& g, const std::string& name, const std::vector<int>& data,
-               const std::vector<hsize_t>& dims) {
-  Write(g, name, data, dims);
+               const std::vector<hsize_t>& dims, const std::string& units) {
+  Write(g, name, data, dims, units);
+}
+void WriteInt64s(const H5::Group& g, const std::string& name, const std::vector<long long>& data,
+                 const std::vector<hsize_t>& dims, const std::string& units) {
+  Write(g, name, data, dims, units);
 }
 void WriteBytes(const H5::Group& g, const std::string& name, const std::vector<std::uint8_t>& data,
-                const std::vector<hsize_t>& dims) {
-  Write(g, name, data, dims);
+                const std::vector<hsize_t>& dims, const std::string& units) {
+  Write(g, name, data, dims, units);
 }
 
-void WriteVec3s(const H5::Group& g, const std::string& name, const std::vector<Vec3>& data) {
+void WriteVec3s(const H5::Group& g, const std::string& name, const std::vector<Vec3>& data,
+                const std::string& units) {
   std::vector<double> flat;
   flat.reserve(3 * data.size());
   for (const Vec3& v : data) flat.insert(flat.end(), {v.x(), v.y(), v.z()});
-  Write(g, name, flat, {data.size(), 3});
+  Write(g, name, flat, {data.size(), 3}, units);
 }
 
 void SetAttribute(const H5::H5Object& obj, const std::string& name, double value) {
@@ -119,6 +130,7 @@ void SetAttribute(const H5::H5Object& obj, const std::string& name, const std::s
   type.setCset(H5T_CSET_UTF8);
   H5::Attribute a = obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   a.write(type, value);
+  a.close();
 }
 
 void SetAttribute(const H5::H5Object& obj, const std::string& name,
@@ -132,6 +144,7 @@ void SetAttribute(const H5::H5Object& obj, const std::string& name,
   ptrs.reserve(values.size());
   for (const std::string& s : values) ptrs.push_back(s.c_str());
   if (!ptrs.empty()) a.write(type, ptrs.data());
+  a.close();
 }
 
 double ReadDoubleAttribute(const H5::H5Object& obj, const std::string& name) {
@@ -139,6 +152,12 @@ double ReadDoubleAttribute(const H5::H5Object& obj, const std::string& name) {
 }
 long long ReadIntAttribute(const H5::H5Object& obj, const std::string& name) {
   return ReadScalar<long long>(obj, name);
+}
+std::string ReadStringAttribute(const H5::H5Object& obj, const std::string& name) {
+  H5::Attribute a = obj.openAttribute(name);
+  std::string value;
+  a.read(a.getStrType(), value);
+  return value;
 }
 
 std::vector<hsize_t> Shape(const H5::DataSet& ds) {

@@ -39,22 +39,28 @@ H5::DSetCreatPropList TimelessDatasetProperties();
 // A group created without modification times (see above).
 H5::Group CreateGroup(const H5::H5Location& parent, const std::string& name);
 
-// A contiguous dataset of the given shape (product of dims == data.size()).
+// A contiguous dataset of the given shape (product of dims == data.size()) with the string
+// attribute `units` (SI, "1" for dimensionless: counts, indices, codes, fractions), so that a
+// reader of the file needs no other document to know what a number means.
 void WriteDoubles(const H5::Group& g, const std::string& name, const std::vector<double>& data,
-                  const std::vector<hsize_t>& dims);
+                  const std::vector<hsize_t>& dims, const std::string& units);
 void WriteInts(const H5::Group& g, const std::string& name, const std::vector<int>& data,
-               const std::vector<hsize_t>& dims);
+               const std::vector<hsize_t>& dims, const std::string& units);
+void WriteInt64s(const H5::Group& g, const std::string& name, const std::vector<long long>& data,
+                 const std::vector<hsize_t>& dims, const std::string& units);
 void WriteBytes(const H5::Group& g, const std::string& name, const std::vector<std::uint8_t>& data,
-                const std::vector<hsize_t>& dims);
+                const std::vector<hsize_t>& dims, const std::string& units);
 // N x 3 doubles.
-void WriteVec3s(const H5::Group& g, const std::string& name, const std::vector<Vec3>& data);
+void WriteVec3s(const H5::Group& g, const std::string& name, const std::vector<Vec3>& data,
+                const std::string& units);
 // 1-D convenience.
 inline void WriteDoubles(const H5::Group& g, const std::string& name,
-                         const std::vector<double>& data) {
-  WriteDoubles(g, name, data, {data.size()});
+                         const std::vector<double>& data, const std::string& units) {
+  WriteDoubles(g, name, data, {data.size()}, units);
 }
-inline void WriteInts(const H5::Group& g, const std::string& name, const std::vector<int>& data) {
-  WriteInts(g, name, data, {data.size()});
+inline void WriteInts(const H5::Group& g, const std::string& name, const std::vector<int>& data,
+                      const std::string& units) {
+  WriteInts(g, name, data, {data.size()}, units);
 }
 
 void SetAttribute(const H5::H5Object& obj, const std::string& name, double value);
@@ -65,6 +71,7 @@ void SetAttribute(const H5::H5Object& obj, const std::string& name,
 
 double ReadDoubleAttribute(const H5::H5Object& obj, const std::string& name);
 long long ReadIntAttribute(const H5::H5Object& obj, const std::string& name);
+std::string ReadStringAttribute(const H5::H5Object& obj, const std::string& name);
 
 // Shape of a dataset.
 std::vector<hsize_t> Shape(const H5::DataSet& ds);

@@ -3,8 +3,7 @@
 #include <cstdio>
 
 #include "bond_model/io/hdf5_io.h"
-#include "util/manifest.h"
-#include "util/version.h"
+#include "bond_model/io/run_h5_layout.h"
 
 namespace bpm {
 namespace {
@@ -56,20 +55,16 @@ std::string FrameName(int index) {
 }
 
 RunH5Writer::RunH5Writer(const std::filesystem::path& path, const Simulation& sim,
-                         std::vector<std::string> wall_keys, bool wall_meshes)
+                         const std::string& command, std::vector<std::string> wall_keys,
+                         bool wall_meshes)
     : file_(path.string(), H5F_ACC_TRUNC),
       wall_keys_(std::move(wall_keys)),
       wall_meshes_(wall_meshes),
       static_wall_vertices_(sim.walls().size()) {
-  h5::SetAttribute(file_, "format", std::string("bpmcal-run"));
-  h5::SetAttribute(file_, "format_version", 1LL);
-  h5::SetAttribute(file_, "version", std::string(kVersion));
-  h5::SetAttribute(file_, "git_hash", std::string(kGitHash));
-  h5::SetAttribute(file_, "dt", sim.options().dt);
-  h5::SetAttribute(file_, "units", std::string(kUnitsNote));
+  WriteRunH5Root(file_, command, sim.options().dt);
   h5::CreateGroup(file_, "/frames");
   if (wall_meshes_) h5::CreateGroup(file_, "/walls");
-  file_.flush(H5F_SCOPE_GLOBAL);
+  file_->flush(H5F_SCOPE_GLOBAL);
 }
 
 XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
@@ -78,14 +73,14 @@ XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
   h5::SetAttribute(g, "time", sim.time());
   h5::SetAttribute(g, "step", sim.step_count());
   const ActiveParticles a = GatherActive(sim.particles());
-  h5::WriteInts(g, "id", a.id);
-  h5::WriteVec3s(g, "position", a.x);
-  h5::WriteVec3s(g, "velocity", a.v);
-  h5::WriteVec3s(g, "angular_velocity", a.w);
-  h5::WriteDoubles(g, "radius", a.radius);
-  h5::WriteInts(g, "material", a.material);
-  h5::WriteVec3s(g, "force", a.f);
-  h5::WriteInts(g, "group", a.group);
+  h5::WriteInts(g, "id", a.id, "1");
+  h5::WriteVec3s(g, "position", a.x, "m");
+  h5::WriteVec3s(g, "velocity", a.v, "m/s");
+  h5::WriteVec3s(g, "angular_velocity", a.w, "rad/s");
+  h5::WriteDoubles(g, "radius", a.radius, "m");
+  h5::WriteInts(g, "material", a.material, "1");
+  h5::WriteVec3s(g, "force", a.f, "N");
+  h5::WriteInts(g, "group", a.group, "1");
   WriteVertexIndex(g, name, a.id.size());
   XdmfFrame frame{sim.time(), name, static_cast<long long>(a.id.size()), {}};
   frame.group_ids = true;
@@ -96,7 +91,7 @@ XdmfFrame RunH5Writer::WriteFrame(int index, const Simulation& sim) {
       if (sim.walls()[k].type == WallType::kMesh)
         frame.meshes.push_back(WriteWallMesh(walls, name, k, sim));
   }
-  file_.flush(H5F_SCOPE_GLOBAL);
+  file_->flush(H5F_SCOPE_GLOBAL);
   return frame;
 }
 
@@ -110,7 +105,7 @@ void RunH5Writer::WriteVertexIndex(const H5::Group& frame, const std::string& fr
   }
   std::vector<int> index(n);
   for (std::size_t k = 0; k < n; ++k) index[k] = static_cast<int>(k);
-  h5::WriteInts(frame, "vertex_index", index);
+  h5::WriteInts(frame, "vertex_index", index, "1");
   vertex_index_ = frame_name + "/vertex_index";
   vertex_index_size_ = n;
 }
@@ -124,7 +119,7 @@ long long RunH5Writer::WriteIntactBonds(const H5::Group& frame, const std::strin
     h5::HardLink(file_, intact_bonds_, frame_name + "/intact_bonds");
     return count;
   }
-  h5::WriteInts(frame, "intact_bonds", rows, {rows.size() / 2, 2});
+  h5::WriteInts(frame, "intact_bonds", rows, {rows.size() / 2, 2}, "1");
   intact_bonds_ = frame_name + "/intact_bonds";
   intact_bond_rows_ = std::move(rows);
   return count;
@@ -141,11 +136,11 @@ XdmfMesh RunH5Writer::WriteWallMesh(const H5::Group& frame_walls, const std::str
   const std::string group = frame_name + "/walls/" + key;
   H5::Group g = h5::CreateGroup(frame_walls, key);
   const std::string shared = "/walls/" + key;
-  if (!file_.nameExists(shared)) {
+  if (!file_->nameExists(shared)) {
     H5::Group s = h5::CreateGroup(file_, shared);
     std::vector<int> tris;
     for (const auto& t : mesh.triangles) tris.insert(tris.end(), t.begin(), t.end());
-    h5::WriteInts(s, "triangles", tris, {mesh.triangles.size(), 3});
+    h5::WriteInts(s, "triangles", tris, {mesh.triangles.size(), 3}, "1");
   }
   h5::HardLink(file_, shared + "/triangles", group + "/triangles");
   if (!static_wall_vertices_[k].empty()) {
@@ -154,7 +149,7 @@ XdmfMesh RunH5Writer::WriteWallMesh(const H5::Group& frame_walls, const std::str
     std::vector<Vec3> world;
     world.reserve(mesh.vertices.size());
     for (const Vec3& x0 : mesh.vertices) world.push_back(wall.ToWorld(x0, sim.time()));
-    h5::WriteVec3s(g, "vertices", world);
+    h5::WriteVec3s(g, "vertices", world, "m");
     if (IsStatic(wall)) static_wall_vertices_[k] = group + "/vertices";
   }
   return {wall.name.empty() ? key : wall.name, group, static_cast<long long>(mesh.vertices.size()),
@@ -188,13 +183,13 @@ void RunH5Writer::WriteBonds(const Simulation& sim) {
     twist.push_back(b.twist_moment);
     bending.push_back(b.bending_moment);
   }
-  h5::WriteInts(g, "pairs", pairs, {sim.bonds().size(), 2});
-  h5::WriteDoubles(g, "disk_radius", radius);
-  h5::WriteBytes(g, "broken", broken, {broken.size()});
-  h5::WriteDoubles(g, "normal_force", normal);
-  h5::WriteVec3s(g, "shear_force", shear);
-  h5::WriteDoubles(g, "twist_moment", twist);
-  h5::WriteVec3s(g, "bending_moment", bending);
+  h5::WriteInts(g, "pairs", pairs, {sim.bonds().size(), 2}, "1");
+  h5::WriteDoubles(g, "disk_radius", radius, "m");
+  h5::WriteBytes(g, "broken", broken, {broken.size()}, "1");
+  h5::WriteDoubles(g, "normal_force", normal, "N");
+  h5::WriteVec3s(g, "shear_force", shear, "N");
+  h5::WriteDoubles(g, "twist_moment", twist, "N m");
+  h5::WriteVec3s(g, "bending_moment", bending, "N m");
 }
 
 void RunH5Writer::WriteBreakage(const Simulation& sim) {
@@ -213,16 +208,16 @@ void RunH5Writer::WriteBreakage(const Simulation& sim) {
     sigma.push_back(e.sigma);
     tau.push_back(e.tau);
   }
-  h5::WriteDoubles(g, "time", time);
-  h5::WriteInts(g, "bond", bond);
-  h5::WriteInts(g, "i", i);
-  h5::WriteInts(g, "j", j);
-  h5::WriteVec3s(g, "position", position);
-  h5::WriteBytes(g, "mode", mode, {mode.size()});
+  h5::WriteDoubles(g, "time", time, "s");
+  h5::WriteInts(g, "bond", bond, "1");
+  h5::WriteInts(g, "i", i, "1");
+  h5::WriteInts(g, "j", j, "1");
+  h5::WriteVec3s(g, "position", position, "m");
+  h5::WriteBytes(g, "mode", mode, {mode.size()}, "1");
   h5::SetAttribute(g.openDataSet("mode"), "meaning",
                    std::string("1 = tension_bending, 2 = shear_twist"));
-  h5::WriteDoubles(g, "sigma", sigma);
-  h5::WriteDoubles(g, "tau", tau);
+  h5::WriteDoubles(g, "sigma", sigma, "Pa");
+  h5::WriteDoubles(g, "tau", tau, "Pa");
 }
 
 static std::vector<double> Flatten(const std::vector<Vec3>& v) {
@@ -232,35 +227,36 @@ static std::vector<double> Flatten(const std::vector<Vec3>& v) {
 }
 
 void RunH5Writer::WriteWalls(const Simulation& sim) {
-  H5::Group g = wall_meshes_ ? file_.openGroup("/walls") : h5::CreateGroup(file_, "/walls");
+  H5::Group g = wall_meshes_ ? file_->openGroup("/walls") : h5::CreateGroup(file_, "/walls");
   std::vector<std::string> names;
   for (const Wall& w : sim.walls()) names.push_back(w.name);
   h5::SetAttribute(g, "names", names);
   h5::SetAttribute(g, "keys", wall_keys_);
   const std::vector<hsize_t> dims = {time_.size(), sim.walls().size(), 3};
-  h5::WriteDoubles(g, "time", time_);
-  h5::WriteDoubles(g, "force", Flatten(wall_force_), dims);
-  h5::WriteDoubles(g, "torque", Flatten(wall_torque_), dims);
+  h5::WriteDoubles(g, "time", time_, "s");
+  h5::WriteDoubles(g, "force", Flatten(wall_force_), dims, "N");
+  h5::WriteDoubles(g, "torque", Flatten(wall_torque_), dims, "N m");
 }
 
 void RunH5Writer::WriteTimeSeries() {
   H5::Group g = h5::CreateGroup(file_, "/timeseries");
-  h5::WriteDoubles(g, "time", time_);
-  h5::WriteDoubles(g, "kinetic_energy", kinetic_energy_);
-  h5::WriteDoubles(g, "bond_energy", bond_energy_);
-  h5::WriteInts(g, "contacts", contacts_);
-  h5::WriteInts(g, "broken_bonds", broken_bonds_);
+  h5::WriteDoubles(g, "time", time_, "s");
+  h5::WriteDoubles(g, "kinetic_energy", kinetic_energy_, "J");
+  h5::WriteDoubles(g, "bond_energy", bond_energy_, "J");
+  h5::WriteInts(g, "contacts", contacts_, "1");
+  h5::WriteInts(g, "broken_bonds", broken_bonds_, "1");
 }
 
-void RunH5Writer::Finish(const Simulation& sim, int frame_count) {
+void RunH5Writer::Finish(const Simulation& sim, int frame_count,
+                         const std::vector<RunH5Table>& extra) {
   WriteBonds(sim);
   WriteBreakage(sim);
   WriteWalls(sim);
   WriteTimeSeries();
-  h5::SetAttribute(file_, "frame_count", static_cast<long long>(frame_count));
-  h5::SetAttribute(file_, "complete", 1LL);
-  file_.flush(H5F_SCOPE_GLOBAL);
-  file_.close();
+  WriteRunH5Tables(file_, extra);
+  MarkRunH5Complete(file_, frame_count);
+  file_->flush(H5F_SCOPE_GLOBAL);
+  file_.Close();
 }
 
 }  // namespace bpm

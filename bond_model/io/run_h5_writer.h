@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "bond_model/io/hdf5_file.h"
+#include "bond_model/io/run_h5_table.h"
 #include "bond_model/io/xdmf.h"
 #include "bond_model/step/simulation.h"
 
@@ -19,16 +21,17 @@ class CheckpointData;
 
 class RunH5Writer {
  public:
-  // Creates (truncates) `path`; writes the root attributes. `wall_keys` are the HDF5-safe,
-  // unique group names of the walls (same order as sim.walls()).
-  RunH5Writer(const std::filesystem::path& path, const Simulation& sim,
+  // Creates (truncates) `path`; writes the root attributes (`command`: the bpmcal subcommand).
+  // `wall_keys` are the HDF5-safe, unique group names of the walls (same order as sim.walls()).
+  RunH5Writer(const std::filesystem::path& path, const Simulation& sim, const std::string& command,
               std::vector<std::string> wall_keys, bool wall_meshes);
   // Writes /frames/<index as 6 digits>; returns what the XDMF sidecar needs to point at it.
   XdmfFrame WriteFrame(int index, const Simulation& sim);
   // Appends one row to the wall-load and time-series tables (kept in memory until Finish).
   void AppendSeries(const Simulation& sim);
-  // Writes /bonds, /breakage, /walls, /timeseries, `frame_count`, `complete`; closes the file.
-  void Finish(const Simulation& sim, int frame_count);
+  // Writes /bonds, /breakage, /walls, /timeseries, the caller's `extra` datasets, `frame_count`,
+  // `complete`; closes the file.
+  void Finish(const Simulation& sim, int frame_count, const std::vector<RunH5Table>& extra);
 
   // Checkpoints (run_output_checkpoint.cc): Flush writes everything to disk; SaveState/Resume
   // carry what is kept in memory. The resuming constructor opens an existing file for writing.
@@ -54,7 +57,7 @@ class RunH5Writer {
   void WriteWalls(const Simulation& sim);
   void WriteTimeSeries();
 
-  H5::H5File file_;
+  h5::WritableFile file_;
   std::vector<std::string> wall_keys_;
   bool wall_meshes_;
   std::vector<std::string> static_wall_vertices_;  // per wall: first frame's vertices, if static

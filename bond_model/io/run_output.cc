@@ -144,8 +144,8 @@ void RunWriter::OpenOutputs(const Simulation& sim) {
   if (!options_.hdf5) return;
   h5::QuietErrors();
   H5Call(PartialPath(Path(kRunH5)), [&] {
-    h5_ = std::make_unique<RunH5Writer>(PartialPath(Path(kRunH5)), sim, WallKeys(sim.walls()),
-                                        options_.wall_meshes);
+    h5_ = std::make_unique<RunH5Writer>(PartialPath(Path(kRunH5)), sim, options_.command,
+                                        WallKeys(sim.walls()), options_.wall_meshes);
   });
 }
 
@@ -238,7 +238,8 @@ nlohmann::json RunWriter::Summary(const Simulation& sim) const {
           {"time_step", TimeStepJson(sim)}};
 }
 
-void RunWriter::Finish(const Simulation& sim, const nlohmann::json& summary_extra) {
+void RunWriter::Finish(const Simulation& sim, const nlohmann::json& summary_extra,
+                       const std::vector<RunH5Table>& h5_extra) {
   if (!begun_ || finished_)
     throw Error(ErrorCategory::kInternal, "RunWriter::Finish without Begin, or twice");
   if (!summary_extra.is_null() && !summary_extra.is_object())
@@ -246,7 +247,7 @@ void RunWriter::Finish(const Simulation& sim, const nlohmann::json& summary_extr
   WriteNewBreakage(sim);
   if (options_.final_frame && sim.step_count() != last_frame_step_) WriteFrame(sim);
   if (h5_) {
-    H5Call(PartialPath(Path(kRunH5)), [&] { h5_->Finish(sim, frames_written()); });
+    H5Call(PartialPath(Path(kRunH5)), [&] { h5_->Finish(sim, frames_written(), h5_extra); });
     h5_.reset();
     RenameOrThrow(PartialPath(Path(kRunH5)), Path(kRunH5));
   }

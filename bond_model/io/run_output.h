@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bond_model/io/run_h5_table.h"
 #include "bond_model/io/xdmf.h"
 #include "bond_model/step/simulation.h"
 #include "util/manifest.h"
@@ -27,6 +28,7 @@ namespace bpm {
 
 struct RunWriterOptions {
   std::filesystem::path out_dir = "run";  // the run folder; created when missing
+  std::string command = "simulate";       // the bpmcal subcommand: run.h5's root `command`
   double output_interval = 0.01;          // s of simulated time between frames, > 0
   bool particles_csv = true;              // particles.csv (rows = spheres x frames: can get big)
   bool broken_bonds_csv = true;           // broken_bonds.csv (off where a run writes its own)
@@ -55,8 +57,10 @@ class RunWriter {
   // returns whether it did. Records new breakage events on every call. Call after every step.
   bool MaybeWrite(const Simulation& sim);
   // Writes the final frame (see options), bonds, summary; renames every file to its final name.
+  // `h5_extra`: the caller's own datasets for run.h5 (discharge: /discharge), each with its unit.
   void Finish(const Simulation& sim,
-              const nlohmann::json& summary_extra = nlohmann::json::object());
+              const nlohmann::json& summary_extra = nlohmann::json::object(),
+              const std::vector<RunH5Table>& h5_extra = {});
 
   // Checkpoints (run_output_checkpoint.cc): SaveCheckpoint flushes every output and puts the
   // writer's state under "writer.*" and a copy of run.h5.partial into `checkpoint_dir`. Resume

@@ -24,17 +24,15 @@ constexpr const char* kRunH5 = "run.h5";
 RunH5Writer::RunH5Writer(const std::filesystem::path& path, ResumeTag,
                          std::vector<std::string> wall_keys, bool wall_meshes,
                          std::size_t wall_count)
-    : file_(path.string(), H5F_ACC_RDWR),
+    : file_(path, H5F_ACC_RDWR),
       wall_keys_(std::move(wall_keys)),
       wall_meshes_(wall_meshes),
       static_wall_vertices_(wall_count) {}
 
-void RunH5Writer::Flush() { file_.flush(H5F_SCOPE_GLOBAL); }
+void RunH5Writer::Flush() { file_->flush(H5F_SCOPE_GLOBAL); }
 
-void RunH5Writer::Close() { file_.close(); }
-void RunH5Writer::Open(const std::filesystem::path& path) {
-  file_.openFile(path.string(), H5F_ACC_RDWR);
-}
+void RunH5Writer::Close() { file_.Close(); }
+void RunH5Writer::Open(const std::filesystem::path& path) { file_.Open(path, H5F_ACC_RDWR); }
 
 void RunH5Writer::SaveState(CheckpointData* c) const {
   c->PutStrings("writer.h5.wall_keys", wall_keys_);
@@ -64,7 +62,7 @@ void RunH5Writer::RestoreState(const CheckpointData& c) {
   intact_bond_rows_.clear();
   if (!intact_bonds_.empty()) {
     const std::string frame = intact_bonds_.substr(0, intact_bonds_.rfind('/'));
-    intact_bond_rows_ = h5::ReadInts(file_.openGroup(frame), "intact_bonds");
+    intact_bond_rows_ = h5::ReadInts(file_->openGroup(frame), "intact_bonds");
   }
   time_ = c.Doubles("writer.h5.time");
   kinetic_energy_ = c.Doubles("writer.h5.kinetic_energy");

@@ -86,8 +86,10 @@ RunFrame ReadRunFrame(const std::filesystem::path& run_h5, int frame_index) {
     H5::Group g = file.openGroup("/frames/" + names[frame_index]);
     frame.id = h5::ReadInts(g, "id");
     frame.position = h5::ReadVec3s(g, "position");
-    frame.velocity = h5::ReadVec3s(g, "velocity");
-    frame.angular_velocity = h5::ReadVec3s(g, "angular_velocity");
+    // compress's frame 0 is the block as built, which has no velocities.
+    if (g.nameExists("velocity")) frame.velocity = h5::ReadVec3s(g, "velocity");
+    if (g.nameExists("angular_velocity"))
+      frame.angular_velocity = h5::ReadVec3s(g, "angular_velocity");
     frame.radius = h5::ReadDoubles(g, "radius");
     return frame;
   });

@@ -23,8 +23,8 @@ struct RunFrame {
   RunFrameInfo info;
   std::vector<int> id;                 // particle index in the simulation
   std::vector<Vec3> position;          // m
-  std::vector<Vec3> velocity;          // m/s
-  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<Vec3> velocity;          // m/s (empty in compress's run.h5: the block at rest)
+  std::vector<Vec3> angular_velocity;  // rad/s (empty as velocity)
   std::vector<double> radius;          // m
 };
 

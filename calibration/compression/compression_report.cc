@@ -1,18 +1,20 @@
 #include "calibration/compression/compression_report.h"
 
-#include <H5Cpp.h>
-
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "bond_model/io/bond_table.h"
+#include "bond_model/io/hdf5_file.h"
+#include "bond_model/io/hdf5_io.h"
+#include "bond_model/io/run_h5_layout.h"
 #include "calibration/fit/calibrate.h"
 #include "calibration/fit/staged_fit.h"
 #include "calibration/instrument/delimited_text.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/partial_file.h"
 #include "util/svg_plot.h"
 #include "util/version.h"
 
@@ -28,48 +30,71 @@ std::string CurveCsv(const CompressionResult& r) {
   return s.str();
 }
 
-// Without modification times: the same curve written at another moment gives the same bytes.
-H5::DSetCreatPropList Timeless() {
-  H5::DSetCreatPropList plist;
-  H5Pset_obj_track_times(plist.getId(), false);
-  return plist;
-}
-
-void CreateGroup(H5::H5File& f, const char* name) {
-  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-  H5Pset_obj_track_times(gcpl, false);
-  const hid_t id = H5Gcreate2(f.getId(), name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
-  H5Pclose(gcpl);
-  if (id < 0) throw H5::GroupIException("CreateGroup", std::string("cannot create ") + name);
-  H5Gclose(id);
-}
-
-void WriteVector(H5::H5File& f, const std::string& name, const std::vector<double>& v) {
-  const hsize_t n = v.size();
-  H5::DataSpace space(1, &n);
-  f.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, Timeless())
-      .write(v.data(), H5::PredType::NATIVE_DOUBLE);
-}
-
-void WriteRunH5(const std::filesystem::path& path, const Block& block, const CompressionResult& r) {
+// run.h5 in the layout every command shares (docs/output.md): frame 0 is the block as the test
+// starts from it, /timeseries the force-time curve, /bonds the block's bonds, /compression the
+// figures of summary.json that do not depend on the wall clock (the file of a rerun or a resumed
+// run has the same bytes).
+void WriteRunH5(const std::filesystem::path& path, const Block& block, const CompressionOptions& o,
+                const CompressionResult& r, const std::optional<CompressionResult>& half) {
+  h5::QuietErrors();
   WriteAtomically(path, [&](const std::filesystem::path& tmp) {
-    try {
-      H5::H5File f(tmp.string(), H5F_ACC_TRUNC);
-      CreateGroup(f, "/curve");
-      WriteVector(f, "/curve/time_s", r.time_s);
-      WriteVector(f, "/curve/displacement_m", r.displacement_m);
-      WriteVector(f, "/curve/force_N", r.force_N);
-      CreateGroup(f, "/block");
+    H5Call(path, [&] {
+      h5::WritableFile f(tmp, H5F_ACC_TRUNC);
+      WriteRunH5Root(f, "compress", o.dt);
+      const int n = block.size();
+      std::vector<long long> id(n);
+      for (int i = 0; i < n; ++i) id[i] = i;
+      std::vector<long long> rows;
+      for (const auto& b : block.bonds) rows.insert(rows.end(), {b[0], b[1]});
+      const std::vector<std::size_t> pairs_shape = {block.bonds.size(), 2};
       std::vector<double> x;
       for (const Vec3& p : block.positions) x.insert(x.end(), {p.x(), p.y(), p.z()});
-      hsize_t dims[2] = {static_cast<hsize_t>(block.size()), 3};
-      f.createDataSet("/block/positions", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims),
-                      Timeless())
-          .write(x.data(), H5::PredType::NATIVE_DOUBLE);
-      WriteVector(f, "/block/radii", block.radii);
-    } catch (const H5::Exception& e) {
-      ThrowIo("cannot write " + path.string() + ": " + e.getDetailMsg());
-    }
+      std::vector<RunH5Table> t;
+      t.push_back(RunH5Table::IntColumn("/frames/000000/id", id, "1"));
+      RunH5Table position = RunH5Table::Column("/frames/000000/position", x, "m");
+      position.shape = {static_cast<std::size_t>(n), 3};
+      t.push_back(std::move(position));
+      t.push_back(RunH5Table::Column("/frames/000000/radius", block.radii, "m"));
+      t.push_back(RunH5Table::IntColumn("/frames/000000/vertex_index", id, "1"));
+      RunH5Table intact = RunH5Table::IntColumn("/frames/000000/intact_bonds", rows, "1");
+      intact.shape = pairs_shape;
+      t.push_back(std::move(intact));
+      t.push_back(RunH5Table::Column("/timeseries/time", r.time_s, "s"));
+      t.push_back(RunH5Table::Column("/timeseries/displacement", r.displacement_m, "m"));
+      t.push_back(RunH5Table::Column("/timeseries/force", r.force_N, "N"));
+      RunH5Table pairs = RunH5Table::IntColumn("/bonds/pairs", rows, "1");
+      pairs.shape = pairs_shape;
+      t.push_back(std::move(pairs));
+      t.push_back(RunH5Table::Scalar("/compression/peak_force", r.peak_force, "N"));
+      t.push_back(RunH5Table::Scalar("/compression/time_at_peak", r.time_at_peak, "s"));
+      t.push_back(
+          RunH5Table::Scalar("/compression/displacement_at_peak", r.displacement_at_peak, "m"));
+      t.push_back(
+          RunH5Table::Scalar("/compression/initial_stiffness", r.initial_stiffness, "N/m"));
+      t.push_back(RunH5Table::IntScalar("/compression/bonds_formed", r.bonds_formed, "1"));
+      t.push_back(RunH5Table::IntScalar("/compression/bonds_broken", r.bonds_broken, "1"));
+      t.push_back(RunH5Table::IntScalar("/compression/steps", r.steps, "1"));
+      t.push_back(RunH5Table::Scalar("/compression/inertial_number_at_peak",
+                                     r.max_inertial_number, "1"));
+      t.push_back(RunH5Table::Scalar("/compression/platen_speed", o.platen_speed, "m/s"));
+      t.push_back(RunH5Table::Scalar("/compression/simulated_platen_speed", o.SimulatedSpeed(),
+                                     "m/s"));
+      t.push_back(RunH5Table::Scalar("/compression/trigger_force", o.trigger_force, "N"));
+      if (half) {
+        t.push_back(RunH5Table::Column("/compression/half_speed/time", half->time_s, "s"));
+        t.push_back(
+            RunH5Table::Column("/compression/half_speed/displacement", half->displacement_m, "m"));
+        t.push_back(RunH5Table::Column("/compression/half_speed/force", half->force_N, "N"));
+      }
+      WriteRunH5Tables(f, t);
+      {
+        const H5::Group frame = f->openGroup("/frames/000000");
+        h5::SetAttribute(frame, "time", 0.0);
+        h5::SetAttribute(frame, "step", 0LL);
+      }
+      MarkRunH5Complete(f, 1);
+      f.Close();
+    });
   });
 }
 
@@ -104,7 +129,17 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
                              const std::optional<CompressionResult>& half) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
-  WriteTextAtomically(d / "force_time.csv", CurveCsv(r));
+  // Each file is written as <name>.partial and all get their final names only once every one is
+  // complete, summary.json last: a failure (a full disk) leaves .partial files only, and no file
+  // of an earlier run in the folder beside them.
+  const std::filesystem::path csv = d / "force_time.csv", summary = d / "summary.json",
+                              h5 = d / "run.h5", svg = d / "force_time.svg";
+  for (const auto& p : {summary, csv, h5, svg}) {
+    std::error_code ec;
+    std::filesystem::remove(p, ec);
+    if (ec) ThrowIo("cannot remove the earlier output " + p.string() + ": " + ec.message());
+  }
+  WriteTextAtomically(PartialPath(csv), CurveCsv(r));
   nlohmann::json j;
   j["bpmcal_version"] = std::string(kVersion) + " " + kGitHash;
   j["method"] = r.method;
@@ -133,12 +168,13 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
                        {"rms_difference_before_peak_of_peak", diff.rms_before_peak},
                        {"peak_difference", diff.peak}};
   }
-  WriteTextAtomically(d / "summary.json", j.dump(2) + "\n");
-  WriteRunH5(d / "run.h5", block, r);
+  WriteTextAtomically(PartialPath(summary), j.dump(2) + "\n");
+  WriteRunH5(PartialPath(h5), block, o, r, half);
   plot::Figure fig(TestTitle(o.test.kind) + " (" + r.method + ")", "Time (s)", "Force (N)");
   fig.AddLine("simulated", r.time_s, r.force_N);
   if (half) fig.AddSeries({"half speed", half->time_s, half->force_N, plot::Style::kLine, "", true});
-  fig.Save(d / "force_time.svg");
+  fig.Save(PartialPath(svg));
+  for (const auto& p : {csv, h5, svg, summary}) RenameOrThrow(PartialPath(p), p);
 }
 
 CompressionResult ReadCompressionRun(const std::string& dir) {

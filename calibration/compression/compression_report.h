@@ -1,5 +1,7 @@
 // The run folder of a compression test: force_time.csv (time_s,displacement_mm,force_N),
-// summary.json, run.h5 (curve, block, bonds) and force_time.svg. Written atomically, file by file.
+// summary.json, run.h5 (the common layout of docs/output.md: the block as frame 0, the curve as
+// /timeseries, its bonds, the figures under /compression) and force_time.svg. Written
+// atomically, file by file.
 #pragma once
 
 #include <optional>

@@ -12,6 +12,7 @@
 #include "bond_model/io/section_view.h"
 #include "bond_model/step/run_loop.h"
 #include "discharge/run/discharge_checkpoint.h"
+#include "discharge/run/discharge_h5.h"
 #include "discharge/run/discharge_run.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -367,6 +368,7 @@ std::unique_ptr<RunWriter> MakeFrameWriter(const DischargeOptions& o) {
   if (!o.write_frames) return nullptr;
   RunWriterOptions wo;
   wo.out_dir = o.out_dir;
+  wo.command = "discharge";
   wo.output_interval = o.output_interval;
   wo.particles_csv = false;
   wo.broken_bonds_csv = false;  // the discharge writes its own, with each bond's region
@@ -576,7 +578,7 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
 
   ComputeMetrics(o, sc, loop, &s);
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (writer) writer->Finish(sim, {{"discharge", s.ToJson()}});
+  if (writer) writer->Finish(sim, {{"discharge", s.ToJson()}}, DischargeH5Tables(o, s));
   if (!o.out_dir.empty()) {
     WriteOutputs(o, s, sim.breakage_log());
     WriteBreakageMap(o, sc, s);
