@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "bond_model/geometry/mesh.h"
@@ -57,6 +58,16 @@ struct Wall {
   // (right for concave corners), which on a finely faceted convex surface counts a sphere lying
   // on an edge between facets two or three times (tests/bond_model/test_wall_mesh_contact.cc).
   bool convex = false;
+  // Mesh: facets meeting at less than this angle stand for one smooth surface (a cylinder or an
+  // arc cut into facets): two hits of one sphere whose contact normals are closer than it are one
+  // contact. Separate contacts of one sphere press it at distinct spots, their normals far apart
+  // (90 deg in a right-angle corner, 45 deg and more at the wheel's groove corners), while the
+  // facets of a curve differ by a few degrees and a sphere pressed into a concave arc a few times
+  // its radius meets facets up to some 20 deg around its closest point. Counted apart, those
+  // facets add up to two contacts' force more (tests/discharge/test_wheel_contact.cc). Facets
+  // beside a convex edge need no angle: they lie behind the tangent plane of the closest hit and
+  // are always dropped. 0 turns the angle rule off.
+  double smooth_angle = 30.0 * std::numbers::pi / 180.0;  // rad
   // A hinged mesh's state: the angle from its rest pose (right-handed about the axis) and its
   // rate. The engine advances them; they are part of a checkpoint.
   WallHinge hinge;

@@ -195,6 +195,12 @@ void ReadWalls(const toml::table& root, const std::string& base, Scene* sc) {
       r.RequirePositive("stl_scale", scale);
       sc->input_files.push_back(f);
       w.mesh = std::make_shared<TriMesh>(ReadStl(f, scale));
+      w.convex = r.Bool("convex", false);
+      const double smooth_deg = r.Number("smooth_angle_deg", RadiansToDegrees(w.smooth_angle));
+      if (!(smooth_deg >= 0.0 && smooth_deg < 90.0))
+        r.Fail("smooth_angle_deg",
+               "expected an angle in degrees in [0, 90), got " + std::to_string(smooth_deg));
+      w.smooth_angle = DegreesToRadians(smooth_deg);
       // closed = true: the mesh must be a closed, outward-oriented surface (a wheel, a box).
       if (r.Bool("closed", false)) {
         const WatertightReport wt = CheckWatertight(*w.mesh);

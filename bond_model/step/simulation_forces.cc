@@ -344,6 +344,8 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
       bool dup = false;
       if (hit.tri >= 0) {
         const bool convex = walls_[hit.wall].convex;
+        const double smooth_cos = std::cos(walls_[hit.wall].smooth_angle);
+        const Vec3 xb = xb_of(hit.wall);
         for (int a = 0; a < nacc && !dup; ++a) {
           const MeshHit& o = hits[accepted[a]];
           if (o.wall != hit.wall || o.tri < 0) continue;
@@ -356,10 +358,15 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
           }
           // NOLINTNEXTLINE(bugprone-branch-clone): two separate reasons for a duplicate hit
           if ((o.point_body - hit.point_body).squaredNorm() < 1e-24) dup = true;
-          else if (hit.feature != TriangleFeature::kFace && o.feature == TriangleFeature::kFace &&
-                   (SharesFeature(*walls_[hit.wall].mesh, hit, o.tri) ||
-                    // an edge/vertex in or behind the plane of an accepted face (flat fans)
-                    (hit.point_body - o.point_body).dot(xb_of(hit.wall) - o.point_body) <=
+          // the same spot of the sphere on one smooth faceted surface
+          else if ((hit.point_body - xb).dot(o.point_body - xb) > smooth_cos * hit.dist * o.dist)
+            dup = true;
+          else if (hit.feature != TriangleFeature::kFace &&
+                   ((o.feature == TriangleFeature::kFace &&
+                     SharesFeature(*walls_[hit.wall].mesh, hit, o.tri)) ||
+                    // an edge/vertex in or behind the tangent plane of an accepted contact: a
+                    // flat fan, or the facets beside the closest one on a convex faceted surface
+                    (hit.point_body - o.point_body).dot(xb - o.point_body) <=
                         1e-9 * o.dist * o.dist))
             dup = true;
         }

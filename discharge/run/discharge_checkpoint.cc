@@ -1,6 +1,7 @@
 #include "discharge/run/discharge_checkpoint.h"
 
 #include "bond_model/io/bond_table.h"
+#include "bond_model/geometry/wall.h"
 #include "util/run_key.h"
 
 namespace bpm {
@@ -52,6 +53,8 @@ std::string DischargeRunKey(const DischargeOptions& o) {
                      w.trapezoid_bottom_width, w.scoop_steep_run, w.mirror_section,
                      w.right_handed, w.bore_diameter, w.segments_around, w.slices})
       .Add("discharger", DischargerKey(o.discharger, o.brush))
+      // the mesh-contact rule: a smooth faceted surface is one contact (bond_model/geometry/wall.h)
+      .Add("mesh_smooth_angle", Wall{}.smooth_angle)
       .Digest();
 }
 

@@ -137,6 +137,27 @@ TEST(MeshContact, SphereInAConcaveRightAngleCornerGetsTwoContacts) {
   EXPECT_NEAR(f.y(), 0.0, 1e-9 * fh);
 }
 
+TEST(MeshContact, SphereInAWideConcaveCornerGetsTwoContactsBeyondTheSmoothAngle) {
+  // A floor z = 0 (x < 0) and a ramp rising at 45 deg (x > 0): a crease, not a facet of a curve
+  // (Wall::smooth_angle is 30 deg), so a sphere in it is pressed by both.
+  const double a = 5e-3, c = std::sqrt(0.5);
+  auto m = std::make_shared<TriMesh>();
+  m->vertices = {{-2 * a, -a, 0}, {0, -a, 0}, {0, a, 0}, {-2 * a, a, 0},  // floor
+                 {2 * a * c, -a, 2 * a * c}, {2 * a * c, a, 2 * a * c}};  // ramp top edge
+  m->triangles = {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}};
+  // The centre at the distance kR - kDelta from both planes, above the floor and the ramp faces.
+  const double d = kR - kDelta;
+  const Vec3 centre(-d * std::tan(M_PI / 8), 0.1 * a, d);
+  const Vec3 f = StaticWallForce(MeshWall(m), centre);
+  const double fh = WallHertz(kDelta);
+  // floor: fh along -z; ramp (inward normal (-c, 0, c)): fh along (c, 0, -c)
+  EXPECT_NEAR(f.x(), fh * c, 1e-6 * fh);
+  EXPECT_NEAR(f.z(), -fh * (1 + c), 1e-6 * fh);
+  Wall off = MeshWall(m);
+  off.smooth_angle = 50 * M_PI / 180;  // taken for a facet of one smooth surface: one contact
+  EXPECT_NEAR(StaticWallForce(off, centre).norm(), fh, 1e-6 * fh);
+}
+
 // A closed prism over the regular n-gon of circumradius a in the (x, z) plane (a faceted rod
 // along y), y in [-len/2, len/2]: vertex k of each ring at angle 2 pi k / n, outward normals; each
 // side facet is a long thin rectangle split along a diagonal, as a cylinder mesh is.
@@ -159,9 +180,11 @@ std::shared_ptr<TriMesh> Rod(double a, int n, double len) {
 
 // A sphere pressed (overlap `delta`) onto a faceted rod of 48 facets at angle `angle` (rad, in
 // the (x, z) plane) from the axis, its closest feature at the distance `feature` from the axis.
-double RodContactForce(bool convex, double angle, double feature, double delta) {
+double RodContactForce(bool convex, double smooth_angle, double angle, double feature,
+                       double delta) {
   Wall rod = MeshWall(Rod(1e-3, 48, 16e-3));
   rod.convex = convex;
+  rod.smooth_angle = smooth_angle;
   const Vec3 dir(std::cos(angle), 0, std::sin(angle));
   return StaticWallForce(rod, (feature + kR - delta) * dir + Vec3(0, 0.37e-3, 0)).norm();
 }
@@ -169,16 +192,16 @@ double RodContactForce(bool convex, double angle, double feature, double delta) 
 TEST(MeshContact, SphereOnAnEdgeOfAConvexFacetedRodGetsOneContactAsOnAFacet) {
   // Under load (tens of um of overlap) the sphere at an edge between two facets also reaches the
   // diagonals of the facets beside it: counted as contacts of their own, they add about a
-  // contact's force again. A wall marked convex counts its closest point only.
+  // contact's force again. A wall marked convex counts its closest point only; on any mesh
+  // those hits lie behind the tangent plane of the closest one, and are dropped as part of it.
   const int n = 48;
-  const double delta = 20e-6, fh = WallHertz(delta);
+  const double delta = 20e-6, fh = WallHertz(delta), smooth = Wall{}.smooth_angle;
   const double apothem = 1e-3 * std::cos(M_PI / n);
-  const double on_face = RodContactForce(true, M_PI / n, apothem, delta);   // a facet's middle
-  const double on_edge = RodContactForce(true, 2 * M_PI / n * 12, 1e-3, delta);  // an edge (top)
-  EXPECT_NEAR(on_face, fh, 1e-6 * fh);
-  EXPECT_NEAR(on_edge, fh, 1e-6 * fh);
-  // The same rod not marked convex counts the diagonals beside the edge as well.
-  EXPECT_GT(RodContactForce(false, 2 * M_PI / n * 12, 1e-3, delta), 1.5 * fh);
+  const double edge = 2 * M_PI / n * 12;  // the top edge
+  EXPECT_NEAR(RodContactForce(true, 0.0, M_PI / n, apothem, delta), fh, 1e-6 * fh);  // mid-facet
+  EXPECT_NEAR(RodContactForce(true, 0.0, edge, 1e-3, delta), fh, 1e-6 * fh);
+  EXPECT_NEAR(RodContactForce(false, smooth, edge, 1e-3, delta), fh, 1e-6 * fh);
+  EXPECT_NEAR(RodContactForce(false, 0.0, edge, 1e-3, delta), fh, 1e-6 * fh);
 }
 
 TEST(RotatingMesh, SphereOnATurntableRollsOnACircleAtTwoSeventhsOfTheTableSpeed) {
