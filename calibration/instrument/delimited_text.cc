@@ -9,20 +9,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "calibration/instrument/path_kind.h"
+#include "calibration/instrument/windows1252.h"
 #include "util/error.h"
 #include "util/text.h"
 
 namespace bpm {
 namespace {
-
-// Line number (1-based) of a byte offset, counting LF, CR LF and bare CR line ends.
-int LineOfOffset(const std::string& bytes, std::size_t offset) {
-  int line = 1;
-  for (std::size_t i = 0; i < offset; ++i)
-    if (bytes[i] == '\n' || (bytes[i] == '\r' && (i + 1 == bytes.size() || bytes[i + 1] != '\n')))
-      ++line;
-  return line;
-}
 
 std::string Hex(unsigned char c) {
   char buf[8];
@@ -62,20 +55,36 @@ std::size_t Utf8SequenceLength(const std::string& s, std::size_t i) {
   return n;
 }
 
-void CheckEncoding(const std::string& bytes, std::size_t start, const std::string& file) {
+// Every line with a byte that is not valid UTF-8 (its first such byte), in file order; throws
+// at the first of them with kReject. A NUL byte is always an error: that is a binary file.
+std::vector<RecodedLine> FindNonUtf8Lines(const std::string& bytes, std::size_t start,
+                                          const std::string& file, NonUtf8Lines non_utf8) {
+  std::vector<RecodedLine> found;
+  int line = 1;  // counts LF, CR LF and bare CR line ends, as SplitLines does
   for (std::size_t i = start; i < bytes.size();) {
-    if (bytes[i] == '\0')
-      ThrowInputAt(file, LineOfOffset(bytes, i), "encoding",
+    const char c = bytes[i];
+    if (c == '\0')
+      ThrowInputAt(file, line, "encoding",
                    "binary data (NUL byte at byte offset " + std::to_string(i) +
                        "); expected a text export (TA.XT plus / Bluehill), not a binary file");
+    if (c == '\n' || c == '\r') {
+      if (c == '\n' || i + 1 == bytes.size() || bytes[i + 1] != '\n') ++line;
+      ++i;
+      continue;
+    }
     const std::size_t n = Utf8SequenceLength(bytes, i);
-    if (n == 0)
-      ThrowInputAt(file, LineOfOffset(bytes, i), "encoding",
-                   "invalid UTF-8 (byte " + Hex(static_cast<unsigned char>(bytes[i])) +
-                       " at byte offset " + std::to_string(i) +
-                       "); expected UTF-8 text (re-save the export as UTF-8)");
-    i += n;
+    if (n > 0) {
+      i += n;
+      continue;
+    }
+    const RecodedLine bad{line, static_cast<unsigned char>(c), i};
+    if (non_utf8 == NonUtf8Lines::kReject)
+      ThrowInputAt(file, line, "encoding",
+                   InvalidUtf8Message(bad) + "; expected UTF-8 text (re-save the export as UTF-8)");
+    if (found.empty() || found.back().line != line) found.push_back(bad);
+    ++i;
   }
+  return found;
 }
 
 std::vector<std::string> SplitLines(const std::string& text, bool* crlf) {
@@ -192,9 +201,11 @@ std::string Canonical(const Field& field, char delimiter, DecimalStyle& style,
 }  // namespace
 
 std::string ReadFileBytes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    ThrowInputAt(path.string(), 0, "", "no such file (expected an instrument text export)");
+  const PathKind kind = KindOfPath(path);
+  if (kind != PathKind::kRegularFile)
+    ThrowInputAt(path.string(), 0, "",
+                 (kind == PathKind::kMissing ? "no such file" : "is " + DescribePathKind(kind)) +
+                     "; expected an instrument text export file (TA.XT plus or Bluehill)");
   std::ifstream in(path, std::ios::binary);
   if (!in) ThrowInputAt(path.string(), 0, "", "cannot open the file for reading");
   std::ostringstream s;
@@ -202,7 +213,12 @@ std::string ReadFileBytes(const std::filesystem::path& path) {
   return s.str();
 }
 
-TextLines DecodeText(const std::string& bytes, const std::string& file) {
+std::string InvalidUtf8Message(const RecodedLine& line) {
+  return "invalid UTF-8 (byte " + Hex(line.byte) + " at byte offset " +
+         std::to_string(line.offset) + ")";
+}
+
+TextLines DecodeText(const std::string& bytes, const std::string& file, NonUtf8Lines non_utf8) {
   TextLines out;
   if (bytes.size() >= 2 &&
       ((bytes[0] == '\xFF' && bytes[1] == '\xFE') || (bytes[0] == '\xFE' && bytes[1] == '\xFF')))
@@ -213,8 +229,10 @@ TextLines DecodeText(const std::string& bytes, const std::string& file) {
     out.had_bom = true;
     start = 3;
   }
-  CheckEncoding(bytes, start, file);
+  out.recoded = FindNonUtf8Lines(bytes, start, file, non_utf8);
   out.lines = SplitLines(bytes.substr(start), &out.crlf);
+  for (const RecodedLine& r : out.recoded)
+    out.lines[r.line - 1] = Windows1252ToUtf8(out.lines[r.line - 1]);
   const bool blank = std::all_of(out.lines.begin(), out.lines.end(),
                                  [](const std::string& l) { return Trim(l).empty(); });
   if (blank)

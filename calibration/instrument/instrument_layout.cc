@@ -190,29 +190,63 @@ std::vector<std::string> NamesFromRow(const std::vector<std::string>& lines, con
   return names;
 }
 
-// Bluehill "Category : name,value" lines, e.g. "Specimen : Specimen label,Block 1".
-std::string NameFromMetadata(const std::vector<std::string>& lines, int header_index) {
+// A metadata key in plain words: "Specimen : Specimen label" -> "specimen specimen label",
+// "Sample_ID:" -> "sample id".
+std::string PlainKey(const std::string& key) {
+  std::string out;
+  for (char c : Lowercase(key)) {
+    if (c == ':' || c == '_' || c == '-' || c == '\t') c = ' ';
+    if (!(c == ' ' && (out.empty() || out.back() == ' '))) out += c;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+// The key and value of a metadata line, or false: Bluehill 2/3 "Category : name,value" and
+// Bluehill Universal "key","value" (quoted or not, a colon after the key or not) split into
+// fields; "key: value" in one field.
+bool KeyValue(const std::string& line, char delimiter, std::string* key, std::string* value) {
+  std::vector<Field> fields = SplitFields(line, delimiter);
+  if (fields.size() < 2 && delimiter != ',') fields = SplitFields(line, ',');
+  if (fields.size() >= 2 && !fields[0].text.empty()) {
+    *key = PlainKey(fields[0].text);
+    *value = fields[1].text;
+  } else {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) return false;
+    *key = PlainKey(line.substr(0, colon));
+    *value = Trim(line.substr(colon + 1));
+  }
+  return !key->empty() && !value->empty();
+}
+
+// The test's name from the metadata lines above the header: the Sample ID when there is one (the
+// identifier the operator gave the test in Bluehill), else the first specimen or sample name,
+// label or id ("Specimen : Specimen label,Block 1"); "" when there is none.
+std::string NameFromMetadata(const std::vector<std::string>& lines, int header_index,
+                             char delimiter) {
+  std::string first;
   for (int i = 0; i < header_index; ++i) {
-    const auto colon = lines[i].find(':');
-    if (colon == std::string::npos) continue;
-    const std::vector<Field> rest = SplitFields(lines[i].substr(colon + 1), ',');
-    if (rest.size() < 2 || rest[1].text.empty()) continue;
-    const std::string key = Lowercase(lines[i].substr(0, colon) + " " + rest[0].text);
+    std::string key, value;
+    if (!KeyValue(lines[i], delimiter, &key, &value)) continue;
+    const bool sample_id = key == "sample id" || key == "sampleid" ||
+                           (key.size() > 10 && key.compare(key.size() - 10, 10, " sample id") == 0);
+    if (sample_id) return value;
     const bool about_sample =
         key.find("specimen") != std::string::npos || key.find("sample") != std::string::npos;
     const bool is_name = key.find("name") != std::string::npos ||
                          key.find("label") != std::string::npos ||
                          key.find(" id") != std::string::npos;
-    if (about_sample && is_name) return rest[1].text;
+    if (about_sample && is_name && first.empty()) first = value;
   }
-  return "";
+  return first;
 }
 
 void NameTests(Layout& l, const std::vector<std::string>& lines, const std::string& file) {
   std::vector<std::string> names = NamesFromRow(lines, l);
   const std::string stem = std::filesystem::path(file).stem().string();
   if (names.empty() && l.tests.size() == 1) {
-    const std::string meta = NameFromMetadata(lines, l.header_index);
+    const std::string meta = NameFromMetadata(lines, l.header_index, l.delimiter);
     names.push_back(meta.empty() ? (stem.empty() ? "test" : stem) : meta);
   }
   if (names.empty()) {

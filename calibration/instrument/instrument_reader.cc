@@ -49,6 +49,8 @@ class Parser {
   void CheckTime(std::size_t t, int line);
   void CheckAfterTable(int end_index);
   void CheckCounts() const;
+  void CheckDataRowEncoding(int line) const;
+  std::string RecodedWarning() const;
   ImportResult Assemble() const;
   double Sign(const Column& c) const;
 
@@ -175,6 +177,7 @@ void Parser::ReadRows() {
   for (; i < n; ++i) {
     const std::vector<Field> fields = SplitFields(text_.lines[i], layout_.delimiter);
     if (AllEmpty(fields)) break;
+    CheckDataRowEncoding(i + 1);
     for (std::size_t k = layout_.header_fields; k < fields.size(); ++k)
       if (!fields[k].text.empty())
         ThrowInputAt(file_, i + 1, "column " + std::to_string(k + 1),
@@ -184,6 +187,30 @@ void Parser::ReadRows() {
     for (std::size_t t = 0; t < layout_.tests.size(); ++t) ReadTestCells(fields, i + 1, t);
   }
   CheckAfterTable(i);
+}
+
+void Parser::CheckDataRowEncoding(int line) const {
+  for (const RecodedLine& r : text_.recoded)
+    if (r.line == line)
+      ThrowInputAt(file_, line, "encoding",
+                   InvalidUtf8Message(r) +
+                       " in a data row; expected UTF-8 (a line above the table may be "
+                       "Windows-1252, a row of numbers may not; re-save the export as UTF-8)");
+}
+
+// One warning for all the lines read as Windows-1252 (by then none of them is a data row).
+std::string Parser::RecodedWarning() const {
+  const std::vector<RecodedLine>& r = text_.recoded;
+  std::string which;
+  if (r.size() > 1) {
+    which = "lines ";
+    for (std::size_t k = 0; k < r.size(); ++k)
+      which += (k == 0 ? "" : k + 1 == r.size() ? " and " : ", ") + std::to_string(r[k].line);
+    which += " ";
+  }
+  return Where(file_, r.front().line) + ": " + InvalidUtf8Message(r.front()) + ": " +
+         (r.size() > 1 ? which + "were decoded" : "the line was decoded") +
+         " as Windows-1252; no data row is affected (re-save the export as UTF-8 to silence this)";
 }
 
 void Parser::CheckAfterTable(int end_index) {
@@ -293,7 +320,7 @@ void AddSignNotes(ImportResult& r) {
 ImportResult Parser::Parse(const std::string& bytes) {
   std::string error;
   if (!options_.IsValid(&error)) ThrowInput(error);
-  text_ = DecodeText(bytes, file_);
+  text_ = DecodeText(bytes, file_, NonUtf8Lines::kWindows1252);
   layout_ = detail::FindLayout(text_.lines, file_, options_.format);
   ResolveUnits();
   ReadRows();
@@ -313,6 +340,8 @@ ImportResult Parser::Parse(const std::string& bytes) {
   s.notes = layout_.notes;
   s.notes.insert(s.notes.end(), notes_.begin(), notes_.end());
   AddSignNotes(r);
+  for (const RecodedLine& line : text_.recoded) s.windows1252_lines.push_back(line.line);
+  if (!text_.recoded.empty()) s.warnings.push_back(RecodedWarning());
   return r;
 }
 

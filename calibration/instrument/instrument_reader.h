@@ -15,9 +15,11 @@
 //     separators.
 //
 // Tab, comma or semicolon separated (detected from the header row); decimal comma with tab or
-// semicolon; UTF-8 with or without BOM; LF, CR LF or CR line ends. Values are converted to SI
-// (instrument_units.h). A unit is never guessed: a column whose header gives no unit needs the
-// unit in ReaderOptions, otherwise the read fails. Every problem throws bpm::Error kInput with
+// semicolon; UTF-8 with or without BOM; LF, CR LF or CR line ends. A line outside the data rows
+// that is not UTF-8 (a degree sign saved by Windows software in its code page) is read as
+// Windows-1252, with a warning; a data row must be UTF-8 (ASCII, in practice). Values are converted
+// to SI (instrument_units.h). A unit is never guessed: a column whose header gives no unit needs
+// the unit in ReaderOptions, otherwise the read fails. Every problem throws bpm::Error kInput with
 // "file:line: column N 'Title': what was found; what was expected".
 #pragma once
 
@@ -55,7 +57,8 @@ struct ReaderOptions {
 };
 
 struct TestInfo {
-  std::string name;           // test name used for the curve
+  std::string name;           // test name: the names row, else a Sample ID or specimen name in
+                              // the metadata lines (one test only), else the file name
   std::string force_unit;     // unit the file's values were in (canonical symbol)
   std::string distance_unit;  // "" when the test has no distance column
   std::string time_unit;      // canonical symbol
@@ -77,6 +80,8 @@ struct ImportSummary {
   std::vector<std::string> header_lines;  // non-empty lines above the table, as written
   std::vector<TestInfo> tests;            // one per curve, same order
   std::vector<std::string> notes;         // decisions a user should know about
+  std::vector<int> windows1252_lines;     // lines that were not UTF-8, decoded as Windows-1252
+  std::vector<std::string> warnings;      // "file:line: ..." things that may be wrong in the file
 };
 
 struct ImportResult {

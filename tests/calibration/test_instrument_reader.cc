@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "calibration/instrument/instrument_reader.h"
 #include "calibration/instrument/instrument_units.h"
@@ -304,6 +305,38 @@ TEST(BluehillReader, UniversalInlineUnitsQuotedThousands) {
   EXPECT_FALSE(r.summary.sign_flipped);
 }
 
+TEST(BluehillReader, UniversalTestIsNamedAfterItsSampleId) {
+  for (const char* line :
+       {"\"Sample ID\",\"B-17 dry\"", "Sample ID:,B-17 dry", "Sample ID: B-17 dry"}) {
+    SCOPED_TRACE(line);
+    const auto r =
+        Read("universal_id.csv", std::string(line) +
+                                     "\n\"Raw Data\"\n"
+                                     "\"Time (s)\",\"Displacement (mm)\",\"Force (N)\"\n"
+                                     "\"0.0\",\"0.0\",\"0.5\"\n\"0.5\",\"0.04\",\"1.5\"\n");
+    EXPECT_EQ(r.summary.format, "bluehill-universal");
+    EXPECT_EQ(r.curves[0].name, "B-17 dry");
+    EXPECT_EQ(r.summary.tests[0].name, "B-17 dry");
+  }
+}
+
+TEST(BluehillReader, SampleIdComesBeforeTheSpecimenLabel) {
+  const auto r = Read("bluehill2_id.csv",
+                      "Specimen : Specimen label,Block 7\n"
+                      "Sample : Sample ID,Batch 12\n"
+                      "\n"
+                      "Time,Extension,Load\n(sec),(mm),(N)\n0,0,0\n1,-0.1,-2\n");
+  EXPECT_EQ(r.curves[0].name, "Batch 12");
+}
+
+TEST(BluehillReader, WithoutASampleIdTheTestIsNamedAfterTheFile) {
+  const auto r = Read("universal_no_id.csv",
+                      "\"Operator\",\"A. N. Other\"\n\"Raw Data\"\n"
+                      "\"Time (s)\",\"Displacement (mm)\",\"Force (N)\"\n"
+                      "\"0.0\",\"0.0\",\"0.5\"\n\"0.5\",\"0.04\",\"1.5\"\n");
+  EXPECT_EQ(r.curves[0].name, "universal_no_id");
+}
+
 TEST(BluehillReader, FormatOptionTaxtRejectsABluehillUnitsRow) {
   ReaderOptions o;
   o.format = InstrumentFormat::kTaxt;
@@ -434,11 +467,32 @@ TEST(InstrumentReaderErrors, BinaryFileWithNulBytes) {
                    3, "NUL byte");
 }
 
-TEST(InstrumentReaderErrors, InvalidUtf8) {
-  ExpectInputError("latin1.txt",
-                   "Header\nTemperature \xB0"
-                   "C\nForce (g)\tTime (sec)\n1\t0\n",
-                   2, "invalid UTF-8");
+TEST(InstrumentReaderErrors, InvalidUtf8InADataRow) {
+  ExpectInputError("latin1_data.txt",
+                   "Header\nForce (g)\tTime (sec)\n1\t0\n2\xB0"
+                   "\t1\n",
+                   4, "invalid UTF-8 (byte 0xB0 at byte offset 33) in a data row");
+}
+
+TEST(InstrumentReaderEncoding, Windows1252LineAboveTheTableIsReadWithAWarning) {
+  const auto r = Read("latin1.txt",
+                      "Header\nTemperature \xB0"
+                      "C\nForce (g)\tTime (sec)\n1\t0\n2\t1\n");
+  EXPECT_EQ(r.summary.header_lines[1], "Temperature \u00B0C");
+  EXPECT_EQ(r.summary.windows1252_lines, std::vector<int>{2});
+  ASSERT_EQ(r.summary.warnings.size(), 1u);
+  EXPECT_NE(r.summary.warnings[0].find("latin1.txt:2: invalid UTF-8 (byte 0xB0 at byte offset 19): "
+                                       "the line was decoded as Windows-1252"),
+            std::string::npos)
+      << r.summary.warnings[0];
+}
+
+TEST(InstrumentReaderEncoding, Windows1252HeaderRowNamesItsColumnInUtf8) {
+  const auto r = Read("latin1_header.txt",
+                      "Force (g)\tTime (sec)\tTemperature (\xB0"
+                      "C)\n1\t0\t20\n2\t1\t20\n");
+  EXPECT_TRUE(HasNote(r.summary, "column 3 'Temperature (\u00B0C)' is not read"));
+  EXPECT_EQ(r.summary.warnings.size(), 1u);
 }
 
 TEST(InstrumentReaderErrors, Utf16IsRejectedWithAHint) {
@@ -457,6 +511,21 @@ TEST(InstrumentReaderErrors, MissingFile) {
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kInput);
     EXPECT_NE(std::string(e.what()).find("does_not_exist.txt"), std::string::npos);
+  }
+}
+
+TEST(InstrumentReaderErrors, DirectoryIsNamedAsADirectory) {
+  const fs::path dir = TmpDir() / "an_export_folder";
+  fs::create_directories(dir);
+  try {
+    ReadInstrumentFile(dir);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kInput);
+    EXPECT_NE(std::string(e.what()).find("an_export_folder: is a directory; expected an "
+                                         "instrument text export file"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -93,7 +93,8 @@ TEST(InstrumentSamples, GoodFilesReadAsExpected) {
       {"taxt_single_block_tab.txt", "taxt", 1, 31, "Block 1"},
       {"taxt_three_blocks_semicolon_comma_bom_crlf.txt", "taxt", 3, 12, "Block A"},
       {"bluehill2_compression.csv", "bluehill-2/3", 1, 21, "Block 3"},
-      {"bluehill_universal_quoted.csv", "bluehill-universal", 1, 11, "bluehill_universal_quoted"},
+      {"bluehill_universal_quoted.csv", "bluehill-universal", 1, 11, "Block 4"},  // Sample ID
+      {"taxt_windows1252_metadata.txt", "taxt", 1, 2, "taxt_windows1252_metadata"},
       {kSynthetic, "taxt", 1, 121, "Synthetic block 16x10x8 mm"},
   };
   for (const Good& g : goods) {
@@ -118,6 +119,19 @@ TEST(InstrumentSamples, ThreeBlocksFileHasItsOwnColumnOrderPerTest) {
   EXPECT_EQ(r.curves[2].name, "Block C");
   EXPECT_NEAR(r.curves[2].time_s[5], 2.5, 1e-12);  // Block C is Time;Force;Distance
   EXPECT_NEAR(r.curves[2].force_N[5], 9.0 * std::pow(2.5 / 12.0, 1.5), 1e-4);
+}
+
+TEST(InstrumentSamples, Windows1252HeaderLinesAreDecodedWithOneWarning) {
+  const fs::path path = Sample("taxt_windows1252_metadata.txt");
+  const ImportResult r = ReadInstrumentFile(path);
+  ASSERT_EQ(r.summary.header_lines.size(), 3u);
+  EXPECT_EQ(r.summary.header_lines[1], "Temperature: 25 \u00B0C");
+  EXPECT_EQ(r.summary.header_lines[2], "Probe: P/75 \u2013 75 mm platen, \u00B5m-flat");
+  EXPECT_EQ(r.summary.windows1252_lines, (std::vector<int>{2, 3}));
+  ASSERT_EQ(r.summary.warnings.size(), 1u);
+  const std::string& w = r.summary.warnings[0];
+  EXPECT_EQ(w.rfind(path.string() + ":2: invalid UTF-8 (byte 0xB0", 0), 0u) << w;
+  EXPECT_NE(w.find("lines 2 and 3 were decoded as Windows-1252"), std::string::npos) << w;
 }
 
 TEST(InstrumentSamples, FileWithoutUnitsNeedsAndTakesTheOptions) {
@@ -148,7 +162,7 @@ TEST(InstrumentSamples, BadFilesFailWithFileLineAndReason) {
       {"bad_single_point.txt", 2, "single data row"},
       {"bad_truncated_last_line.txt", 4, "truncated"},
       {"bad_binary_nul.bin", 3, "NUL byte"},
-      {"bad_invalid_utf8.txt", 2, "invalid UTF-8"},
+      {"bad_invalid_utf8_data_row.txt", 5, "invalid UTF-8"},
       {"bad_missing_unit.txt", 1, "--force-unit"},
   };
   for (const Bad& b : bads) {
