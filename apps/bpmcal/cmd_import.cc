@@ -1,7 +1,8 @@
 // bpmcal import: read a TA.XT plus (Exponent) or Instron Bluehill export and write its force
 // curves in SI as a folder (curves.csv, one <test>.csv per test, import.json, curves.svg).
 // Everything is read and checked before the folder is created; on bad input nothing is written
-// and the exit code is 2.
+// and the exit code is 2. The folder is locked while it is written (util/run_folder_lock.h): a
+// second import or run into it is refused at once.
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "command.h"
 #include "util/error.h"
 #include "util/manifest.h"
+#include "util/run_folder_lock.h"
 
 namespace {
 
@@ -27,14 +29,22 @@ void RunImport(ImportArgs& a) {
   std::string why;
   if (!a.reader.IsValid(&why)) bpm::ThrowInput(why);
   const bpm::ImportResult r = bpm::ReadInstrumentFile(a.file, a.reader);
+  for (const auto& w : r.summary.warnings) std::cerr << "import: warning: " << w << "\n";
   bpm::Manifest manifest;
+  manifest.command_line = bpmcal::RecordedCommandLine();
   manifest.AddInput(a.file);
   manifest.parameters = {{"format", a.format},
                          {"sign", a.sign},
                          {"force_unit", a.reader.force_unit},
                          {"distance_unit", a.reader.distance_unit},
                          {"time_unit", a.reader.time_unit}};
-  bpm::WriteImportFolder(bpm::BuildImportFolder(r, bpm::ManifestToJson(manifest)), a.out);
+  const std::vector<bpm::FolderFile> files =
+      bpm::BuildImportFolder(r, bpm::ManifestToJson(manifest));
+  bpm::CheckImportFolderPath(a.out);  // says what --out is, where the lock says "not a folder"
+  {
+    const bpm::RunFolderLock lock(a.out, "import");
+    bpm::WriteImportFolder(files, a.out);
+  }
   std::cout << "import: " << a.file << ": " << r.summary.format << ", " << r.curves.size()
             << " test(s), " << r.summary.delimiter << " separated"
             << (r.summary.decimal_comma ? ", decimal comma" : "") << "\n";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "calibration/instrument/curve_ops.h"
+#include "calibration/instrument/path_kind.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/svg_plot.h"
@@ -17,6 +18,9 @@
 
 namespace bpm {
 namespace {
+
+// The columns of curves.csv (after "test") and of each <test>.csv: SI, the unit in the name.
+constexpr const char* kCurveColumns = "time_s,displacement_m,force_N";
 
 std::string Num(double v) {
   char buf[32];
@@ -33,13 +37,13 @@ std::string CsvField(const std::string& s) {
 }
 
 std::string Row(const ForceCurve& c, std::size_t i) {
-  const std::string d = c.displacement_m.empty() ? "" : Num(c.displacement_m[i] * 1e3);
+  const std::string d = c.displacement_m.empty() ? "" : Num(c.displacement_m[i]);
   return Num(c.time_s[i]) + "," + d + "," + Num(c.force_N[i]);
 }
 
 std::string AllCurvesCsv(const std::vector<ForceCurve>& curves) {
   std::ostringstream out;
-  out << "test,time_s,displacement_mm,force_N\n";
+  out << "test," << kCurveColumns << "\n";
   for (const ForceCurve& c : curves)
     for (std::size_t i = 0; i < c.time_s.size(); ++i)
       out << CsvField(c.name) << ',' << Row(c, i) << '\n';
@@ -48,7 +52,7 @@ std::string AllCurvesCsv(const std::vector<ForceCurve>& curves) {
 
 std::string OneCurveCsv(const ForceCurve& c) {
   std::ostringstream out;
-  out << "time_s,displacement_mm,force_N\n";
+  out << kCurveColumns << "\n";
   for (std::size_t i = 0; i < c.time_s.size(); ++i) out << Row(c, i) << '\n';
   return out.str();
 }
@@ -56,8 +60,8 @@ std::string OneCurveCsv(const ForceCurve& c) {
 nlohmann::json TestJson(const ForceCurve& c, const TestInfo& t, const std::string& file) {
   const Peak p = FindPeak(c);
   nlohmann::json peak = {{"force_N", p.force_N}, {"time_s", p.time_s}, {"row", p.index + 1}};
-  peak["displacement_mm"] = std::isnan(p.displacement_m) ? nlohmann::json(nullptr)
-                                                         : nlohmann::json(p.displacement_m * 1e3);
+  peak["displacement_m"] =
+      std::isnan(p.displacement_m) ? nlohmann::json(nullptr) : nlohmann::json(p.displacement_m);
   return {{"name", t.name},
           {"file", file},
           {"rows", t.rows},
@@ -93,10 +97,12 @@ nlohmann::json ImportJson(const ImportResult& r, const std::vector<std::string>&
                       {"sign_flipped", s.sign_flipped},
                       {"rows", rows},
                       {"test_count", r.curves.size()},
-                      {"output_units", {{"time", "s"}, {"displacement", "mm"}, {"force", "N"}}},
+                      {"output_units", {{"time", "s"}, {"displacement", "m"}, {"force", "N"}}},
                       {"tests", tests},
                       {"header_lines", s.header_lines},
                       {"notes", s.notes},
+                      {"warnings", s.warnings},
+                      {"windows1252_lines", s.windows1252_lines},
                       {"bpmcal_version", kVersion}};
   if (!manifest.empty()) j["manifest"] = manifest;
   return j;
@@ -179,13 +185,46 @@ std::vector<FolderFile> BuildImportFolder(const ImportResult& result,
   return files;
 }
 
+void CheckImportFolderPath(const std::filesystem::path& dir) {
+  const PathKind kind = KindOfPath(dir);
+  if (kind != PathKind::kMissing && kind != PathKind::kDirectory)
+    ThrowInputAt(dir.string(), 0, "",
+                 "is " + DescribePathKind(kind) +
+                     "; expected a folder (new or existing) to write the import into");
+}
+
+namespace {
+
+// Each file replaced atomically in an existing folder; on a failure the files this call added
+// are removed again, so a failed import adds nothing to the folder.
+void WriteIntoFolder(const std::vector<FolderFile>& files, const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> added;
+  try {
+    for (const FolderFile& f : files) {
+      const std::filesystem::path path = dir / f.name;
+      const bool existed = std::filesystem::exists(path);
+      WriteTextAtomically(path, f.content);
+      if (!existed) added.push_back(path);
+    }
+  } catch (...) {
+    std::error_code ec;
+    for (const auto& path : added) std::filesystem::remove(path, ec);
+    throw;
+  }
+}
+
+}  // namespace
+
 void WriteImportFolder(const std::vector<FolderFile>& files, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    ThrowInput(dir.string() + ": exists and is not a folder; expected a folder for the import");
+  CheckImportFolderPath(dir);
   if (fs::is_directory(dir, ec)) {
-    for (const FolderFile& f : files) WriteTextAtomically(dir / f.name, f.content);
+    try {
+      WriteIntoFolder(files, dir);
+    } catch (const fs::filesystem_error& e) {
+      ThrowIo("cannot write the import folder " + dir.string() + ": " + e.what());
+    }
     return;
   }
   fs::path tmp = dir;

@@ -1,9 +1,10 @@
 // The folder that `bpmcal import` writes from an instrument export (instrument_reader.h):
 //
-//   curves.csv    test,time_s,displacement_mm,force_N   every test, one row per sample
-//   <test>.csv    time_s,displacement_mm,force_N        one file per test (name made file-safe)
-//   import.json   what was read: format, delimiter, units, rows, tests, peak per test, notes,
-//                 and the manifest (version, input file and its SHA-256)
+//   curves.csv    test,time_s,displacement_m,force_N   every test, one row per sample, in SI
+//   <test>.csv    time_s,displacement_m,force_N        one file per test (name made file-safe)
+//   import.json   what was read: format, delimiter, units, rows, tests, peak per test (SI),
+//                 notes, warnings, the lines read as Windows-1252, and the manifest (version,
+//                 command line, input file and its SHA-256)
 //   curves.svg    force against time, one series per test (a long curve is drawn from the
 //                 minimum and maximum force of 2000 buckets, so peaks stay visible)
 //
@@ -34,9 +35,13 @@ std::string SafeFileStem(const std::string& test_name);
 std::vector<FolderFile> BuildImportFolder(const ImportResult& result,
                                           const nlohmann::json& manifest);
 
+// Throws kInput, saying what dir is, when it exists and is not a folder.
+void CheckImportFolderPath(const std::filesystem::path& dir);
+
 // Writes the files into dir. A missing dir is built as "<dir>.tmp.<pid>" and renamed to dir at
-// the end; in an existing folder each file is replaced atomically. Throws kInput when dir exists
-// but is not a folder, kIo when the file system refuses.
+// the end; in an existing folder each file is replaced atomically, and a failure removes the
+// files it added. Throws kInput when dir exists but is not a folder (CheckImportFolderPath),
+// kIo when the file system refuses.
 void WriteImportFolder(const std::vector<FolderFile>& files, const std::filesystem::path& dir);
 
 }  // namespace bpm

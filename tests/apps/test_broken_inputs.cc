@@ -121,7 +121,8 @@ TEST(BrokenCorpus, HasAtLeastThirtyCasesAndEveryFileIsListedOrNamedByOne) {
   std::string named;  // the text of every listed file: helper files (STL, positions) appear there
   for (const auto& c : cases) {
     listed.insert(c.file);
-    named += Slurp(kBroken / c.file);
+    if (!fs::is_directory(kBroken / c.file))  // a folder given where a file belongs is a case too
+      named += Slurp(kBroken / c.file);
   }
   for (const auto& e : fs::recursive_directory_iterator(kBroken)) {
     if (!e.is_regular_file() || e.path().filename() == "expected.tsv") continue;

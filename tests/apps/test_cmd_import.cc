@@ -8,6 +8,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include "util/run_folder_lock.h"
 
 namespace {
 
@@ -71,7 +75,7 @@ TEST(CmdImport, GoodMultiTestExportWritesTheFolder) {
        {"curves.csv", "import.json", "curves.svg", "Block_A.csv", "Block_B.csv", "Block_C.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const std::string csv = Slurp(out / "curves.csv");
-  EXPECT_EQ(csv.rfind("test,time_s,displacement_mm,force_N\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("test,time_s,displacement_m,force_N\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 12 + 9 + 6);
   const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
   EXPECT_EQ(j["format"], "taxt");
@@ -153,12 +157,104 @@ TEST(CmdImport, MissingInputFileExitsTwo) {
   ExpectNothingWritten(out);
 }
 
-TEST(CmdImport, OutputPathThatIsAFileExitsTwoAndKeepsIt) {
+TEST(CmdImport, OutputPathThatIsAFileExitsTwoSaysSoAndKeepsIt) {
   const fs::path out = Tmp() / "a_file";
   std::ofstream(out) << "keep me";
   const RunResult r = Import(Q(Sample("taxt_single_block_tab.txt")) + " --out " + Q(out), "a_file");
   EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("a_file: is a regular file; expected a folder"), std::string::npos)
+      << r.output;
   EXPECT_EQ(Slurp(out), "keep me");
+}
+
+TEST(CmdImport, DirectoryGivenAsTheExportIsNamedADirectory) {
+  const fs::path in = Tmp() / "export_folder";
+  fs::create_directories(in);
+  const fs::path out = Tmp() / "from_a_folder";
+  fs::remove_all(out);
+  const RunResult r = Import(Q(in) + " --out " + Q(out), "from_a_folder");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("export_folder: is a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("no such file"), std::string::npos) << r.output;
+  ExpectNothingWritten(out);
+}
+
+TEST(CmdImport, Windows1252MetadataIsImportedWithOneWarning) {
+  const fs::path out = Tmp() / "windows1252";
+  fs::remove_all(out);
+  const RunResult r =
+      Import(Q(Sample("taxt_windows1252_metadata.txt")) + " --out " + Q(out), "windows1252");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::size_t warnings = 0;
+  for (std::size_t at = r.output.find("warning:"); at != std::string::npos;
+       at = r.output.find("warning:", at + 1))
+    ++warnings;
+  EXPECT_EQ(warnings, 1u) << r.output;
+  EXPECT_NE(r.output.find("taxt_windows1252_metadata.txt:2: invalid UTF-8 (byte 0xB0"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("decoded as Windows-1252"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  EXPECT_EQ(j["header_lines"][1], "Temperature: 25 \u00B0C");
+  EXPECT_EQ(j["windows1252_lines"], nlohmann::json::array({2, 3}));
+  EXPECT_EQ(j["warnings"].size(), 1u);
+}
+
+TEST(CmdImport, InvalidByteInADataRowExitsTwoNamingTheLine) {
+  const fs::path out = Tmp() / "latin1_data";
+  fs::remove_all(out);
+  const RunResult r =
+      Import(Q(Sample("bad_invalid_utf8_data_row.txt")) + " --out " + Q(out), "latin1_data");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad_invalid_utf8_data_row.txt:5: encoding: invalid UTF-8"),
+            std::string::npos)
+      << r.output;
+  ExpectNothingWritten(out);
+}
+
+TEST(CmdImport, BluehillTestIsNamedAfterItsSampleId) {
+  const fs::path out = Tmp() / "sample_id";
+  fs::remove_all(out);
+  const RunResult r =
+      Import(Q(Sample("bluehill_universal_quoted.csv")) + " --out " + Q(out), "sample_id");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "Block_4.csv")) << r.output;
+  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  EXPECT_EQ(j["tests"][0]["name"], "Block 4");
+  EXPECT_EQ(Slurp(out / "curves.csv").find("bluehill_universal_quoted"), std::string::npos);
+}
+
+TEST(CmdImport, ImportJsonRecordsTheCommandLineAsGiven) {
+  const fs::path out = Tmp() / "command line";  // a space: recorded as one argument
+  fs::remove_all(out);
+  const RunResult r = Import(
+      Q(Sample("taxt_single_block_tab.txt")) + " --out " + Q(out) + " --sign keep", "command_line");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const std::vector<std::string> expected = {
+      "bpmcal", "import", Sample("taxt_single_block_tab.txt").string(), "--out", out.string(),
+      "--sign", "keep"};
+  EXPECT_EQ(j["manifest"]["command_line"].get<std::vector<std::string>>(), expected);
+}
+
+TEST(CmdImport, FolderInUseByAnotherRunIsRefusedAndLeftAlone) {
+  const fs::path out = Tmp() / "in_use";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out / "curves.csv") << "the other run's";
+  {
+    const bpm::RunFolderLock held(out, "discharge");  // as another bpmcal writing there would
+    const RunResult r =
+        Import(Q(Sample("taxt_single_block_tab.txt")) + " --out " + Q(out), "in_use");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("is in use by another bpmcal run"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+    EXPECT_EQ(Slurp(out / "curves.csv"), "the other run's");
+    EXPECT_FALSE(fs::exists(out / "import.json"));
+  }
+  const RunResult after =
+      Import(Q(Sample("taxt_single_block_tab.txt")) + " --out " + Q(out), "in_use_after");
+  EXPECT_EQ(after.exit_code, 0) << after.output;  // released: free again
 }
 
 }  // namespace

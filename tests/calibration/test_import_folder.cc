@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "calibration/instrument/import_folder.h"
@@ -55,15 +56,39 @@ TEST(BuildImportFolder, FilesCsvQuotingAndPeaks) {
   EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "Block_one.csv", "curves_test.csv",
                                              "import.json", "curves.svg"}));
   const std::string& all = File(files, "curves.csv").content;
-  EXPECT_NE(all.find("\"Block, \"\"one\"\"\",0.01,0.01,50\n"), std::string::npos) << all;
+  EXPECT_NE(all.find("\"Block, \"\"one\"\"\",0.01,1e-05,50\n"), std::string::npos) << all;
   EXPECT_NE(all.find("curves,1,,2\n"), std::string::npos);  // no displacement: empty field
   const auto j = nlohmann::json::parse(File(files, "import.json").content);
   EXPECT_EQ(j["rows"], 32);
   EXPECT_EQ(j["tests"][0]["peak"]["force_N"], 50.0);
   EXPECT_EQ(j["tests"][0]["peak"]["row"], 11);
-  EXPECT_TRUE(j["tests"][1]["peak"]["displacement_mm"].is_null());
+  EXPECT_TRUE(j["tests"][1]["peak"]["displacement_m"].is_null());
   EXPECT_EQ(j["tests"][1]["file"], "curves_test.csv");
   EXPECT_FALSE(j.contains("manifest"));
+}
+
+TEST(BuildImportFolder, CurvesAreInSiWithTheUnitInEachColumnName) {
+  const auto files = BuildImportFolder(TwoCurves(30), nlohmann::json::object());
+  const std::string& all = File(files, "curves.csv").content;
+  EXPECT_EQ(all.substr(0, all.find('\n')), "test,time_s,displacement_m,force_N");
+  const std::string& one = File(files, "Block_one.csv").content;
+  EXPECT_EQ(one.substr(0, one.find('\n')), "time_s,displacement_m,force_N");
+  EXPECT_NE(one.find("\n0.01,1e-05,50\n"), std::string::npos) << one;  // 10 um, not 0.01 mm
+  const auto j = nlohmann::json::parse(File(files, "import.json").content);
+  EXPECT_EQ(j["output_units"]["displacement"], "m");
+  EXPECT_DOUBLE_EQ(j["tests"][0]["peak"]["displacement_m"].get<double>(), 1e-5);
+  EXPECT_FALSE(j["tests"][0]["peak"].contains("displacement_mm"));
+}
+
+TEST(BuildImportFolder, WarningsAndWindows1252LinesAreRecorded) {
+  ImportResult r = TwoCurves(10);
+  r.summary.windows1252_lines = {2};
+  r.summary.warnings = {"x.txt:2: invalid UTF-8 (byte 0xB0 at byte offset 9): the line decoded"};
+  const auto j = nlohmann::json::parse(
+      File(BuildImportFolder(r, nlohmann::json::object()), "import.json").content);
+  EXPECT_EQ(j["windows1252_lines"], nlohmann::json::array({2}));
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_EQ(j["warnings"][0], r.summary.warnings[0]);
 }
 
 TEST(BuildImportFolder, LongCurvesAreDownsampledForThePlotOnlyAndKeepThePeak) {
@@ -104,7 +129,29 @@ TEST(WriteImportFolder, NewFolderAppearsCompleteAndExistingFileIsRefused) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kInput);
+    EXPECT_NE(std::string(e.what()).find("file: is a regular file; expected a folder"),
+              std::string::npos)
+        << e.what();
   }
+}
+
+TEST(WriteImportFolder, FailedWriteIntoAnExistingFolderRemovesTheFilesItAdded) {
+  const fs::path dir = fs::path(BPMCAL_TEST_TMP) / "import_folder_fails";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "curves.svg" / "in_the_way");  // the last file cannot replace it
+  std::ofstream(dir / "Block_one.csv") << "an older import";
+  const auto files = BuildImportFolder(TwoCurves(10), nlohmann::json::object());
+  try {
+    WriteImportFolder(files, dir);
+    FAIL() << "curves.svg is a folder: the write should fail";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kIo) << e.what();
+  }
+  std::set<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.insert(e.path().filename().string());
+  // What was there stays (Block_one.csv replaced, as an existing folder is updated in place);
+  // curves.csv, curves_test.csv and import.json, which this write added, are gone.
+  EXPECT_EQ(left, (std::set<std::string>{"Block_one.csv", "curves.svg"}));
 }
 
 }  // namespace
