@@ -1,7 +1,8 @@
 // bpmcal doe: design of experiments. `doe plan` writes a run table (Box-Behnken, full factorial,
 // central composite); `doe analyze` fits response surfaces, prints ANOVA tables and finds the
 // desirability optimum; `doe run` runs the discharge simulation once per plan row through the
-// resumable batch runner (doe/runner.h), spread over MPI ranks under mpirun.
+// resumable batch runner (doe/runner.h), spread over MPI ranks under mpirun, one job per output
+// folder (util/run_folder_lock.h).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include "progress.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/run_folder_lock.h"
 #include "util/text.h"
 
 namespace {
@@ -167,6 +169,20 @@ void RunRunCommand(const RunArgs& a) {
   MpiSession mpi;
   const std::string who =
       mpi.parallel() ? "doe run [rank " + std::to_string(mpi.rank()) + "]" : "doe run";
+  // One job per run folder. Every rank writes its rows into --out but a second flock on it would
+  // refuse the job's own ranks, so rank 0 holds it for the job and the others wait at the barrier
+  // until it has it: a job refused because the folder is in use aborts before any rank writes.
+  std::optional<bpm::RunFolderLock> lock;
+  if (mpi.rank() == 0) {
+    try {
+      lock.emplace(a.out, "doe run");
+    } catch (const bpm::Error& e) {
+      if (!mpi.parallel()) throw;
+      std::cerr << "bpmcal: error: " << e.what() << "\n";
+      mpi.Abort(e.exit_code());
+    }
+  }
+  mpi.Barrier();
   bpm::doe::RunOptions ro;
   ro.base_seed = a.seed;
   ro.rank = mpi.rank();

@@ -1,6 +1,7 @@
 // bpmcal doe run through the executable: one discharge per plan row, results.csv with Y1/Y2,
-// a second run reruns nothing, bad factor columns exit with 2, and two MPI ranks (when mpirun is
-// on PATH) give the same responses as one process. Runs are tiny (1 block, 2 ms simulated).
+// a second run reruns nothing, bad factor columns exit with 2, a folder in use by another run is
+// refused before any row, and two MPI ranks (when mpirun is on PATH) give the same responses as
+// one process. Runs are tiny (1 block, 2 ms simulated).
 #include "../support/cli_runner.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "doe/table.h"
+#include "util/run_folder_lock.h"
 
 namespace {
 
@@ -116,6 +118,36 @@ TEST(DoeRunCli, UnknownFactorColumnExitsWithTwoNamingIt) {
   EXPECT_EQ(RunBpmcal("", RunArgs(plan, dir / "out"), dir, &log), 2) << log;
   EXPECT_NE(log.find("feed"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(dir / "out" / "results.csv"));
+}
+
+TEST(DoeRunCli, FolderInUseByAnotherRunIsRefusedBeforeAnyRow) {
+  const fs::path dir = Dir("in_use");
+  const fs::path plan = WritePlan(dir, kPlan);
+  const fs::path out = dir / "out";
+  std::string log;
+  {
+    const bpm::RunFolderLock held(out, "doe run");  // as another bpmcal writing there would
+    EXPECT_EQ(RunBpmcal("", RunArgs(plan, out), dir, &log), 2) << log;
+    EXPECT_NE(log.find("is in use by another bpmcal run"), std::string::npos) << log;
+    EXPECT_NE(log.find(out.string()), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(out / "plan.csv"));
+    EXPECT_FALSE(fs::exists(out / "rows"));
+  }
+  ASSERT_EQ(RunBpmcal("", RunArgs(plan, out), dir, &log), 0) << log;  // released: free again
+  EXPECT_NE(log.find("3 rows run"), std::string::npos) << log;
+}
+
+TEST(DoeRunCli, FolderInUseRefusesEveryMpiRankBeforeAnyRow) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path dir = Dir("in_use_mpi");
+  const fs::path plan = WritePlan(dir, kPlan);
+  const fs::path out = dir / "out";
+  const bpm::RunFolderLock held(out, "doe run");
+  std::string log;
+  EXPECT_NE(RunBpmcal(bpm::testing::kTwoMpiRanks, RunArgs(plan, out), dir, &log), 0) << log;
+  EXPECT_NE(log.find("is in use by another bpmcal run"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "plan.csv"));
+  EXPECT_FALSE(fs::exists(out / "rows")) << "rank 1 ran rows in a folder in use";
 }
 
 TEST(DoeRunCli, TwoMpiRanksGiveTheSameResultsAsOneProcess) {
