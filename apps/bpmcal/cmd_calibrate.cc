@@ -27,6 +27,7 @@ struct CalibrateArgs {
   std::string config, block, out, start_bonds, fit = "all", start_scale, force_unit;
   int global = -1, max_iterations = 0, threads = 0;
   double speed_factor = 0.0;
+  double probe_diameter_mm = 4.0, span_mm = 12.0;  // the punch's and the bend's fixtures
   bool no_profiles = false, polish = false;
   std::string strategy;
   std::uint64_t seed = 1;
@@ -44,6 +45,43 @@ std::vector<bpm::BondParam> ParseFitList(const std::string& s) {
                             "critical_normal_stress, critical_shear_stress, disk_radius)");
     out.push_back(*p);
   }
+  return out;
+}
+
+// Each --data argument's test, with --probe-diameter and --span (mm here, SI after), checked
+// before anything is read: sizes as `compress` checks them, and each option only with a curve
+// of its test.
+std::vector<bpm::DataArgument> DataArguments(const CalibrateArgs& a, const CLI::App* sub,
+                                             bpm::TextureTest* punch, bpm::TextureTest* bend) {
+  std::vector<bpm::DataArgument> out;
+  bool has_punch = false, has_bend = false;
+  for (const auto& d : a.data) {
+    out.push_back(bpm::ParseDataArgument(d));
+    has_punch = has_punch || out.back().kind == bpm::TextureTestKind::kPunch;
+    has_bend = has_bend || out.back().kind == bpm::TextureTestKind::kBend;
+  }
+  auto size = [&](const char* option, double mm, bool applies, const char* test) {
+    if (sub->get_option(option)->count() == 0) return;
+    if (!applies)
+      bpm::ThrowInput(std::string(option) + " applies to " + test + " data only (give it as --data " +
+                      test + ":FILE)");
+    char m[200];
+    if (!(mm > 0.0)) {
+      std::snprintf(m, sizeof m, "%s: must be > 0 mm, got %g", option, mm);
+      bpm::ThrowInput(m);
+    }
+    if (mm < 0.1) {
+      std::snprintf(m, sizeof m, "%s %g mm is less than 5 %% of a granule; the option is in mm: "
+                    "metres typed as mm?", option, mm);
+      bpm::ThrowInput(m);
+    }
+  };
+  size("--probe-diameter", a.probe_diameter_mm, has_punch, "punch");
+  size("--span", a.span_mm, has_bend, "bend");
+  punch->kind = bpm::TextureTestKind::kPunch;
+  punch->probe_diameter = a.probe_diameter_mm * 1e-3;
+  bend->kind = bpm::TextureTestKind::kBend;
+  bend->span = a.span_mm * 1e-3;
   return out;
 }
 
@@ -70,7 +108,14 @@ void AddCalibrateCommand(CLI::App& app) {
   auto a = std::make_shared<CalibrateArgs>();
   auto* sub = app.add_subcommand("calibrate", "Fit bond parameters to measured force-time curves "
                                               "(Ceres), with standard errors and identifiability");
-  sub->add_option("--data", a->data, "Texture-analyser exports (TA.XT or Bluehill; required)");
+  sub->add_option("--data", a->data,
+                  "Texture-analyser export (TA.XT or Bluehill; required; repeat for a joint fit): "
+                  "FILE is a uniaxial compression, punch:FILE a punch, bend:FILE a three-point "
+                  "bend");
+  sub->add_option("--probe-diameter", a->probe_diameter_mm,
+                  "Punch data: the probe's diameter (mm; default 4, the TA.XT P/4)");
+  sub->add_option("--span", a->span_mm,
+                  "Bend data: distance between the two support lines (mm; default 12)");
   sub->add_option("--config", a->config,
                   "TOML file: any of these options (key = value, long names without --, at the "
                   "top or under [calibrate]) and [calibration] and [compression] tables")
@@ -104,6 +149,8 @@ void AddCalibrateCommand(CLI::App& app) {
     if (a->data.empty() || a->out.empty())
       bpm::ThrowInput(std::string("calibrate: ") + (a->data.empty() ? "--data" : "--out") +
                       " is required (on the command line or in the --config file)");
+    bpm::TextureTest punch, bend;
+    const std::vector<bpm::DataArgument> data = DataArguments(*a, sub, &punch, &bend);
     bpm::CalibrationOptions o;
     o.start = a->start_bonds.empty() ? bpm::paper::Table1Bonds() : bpm::ReadBondFile(a->start_bonds);
     o.compression.method = bpm::CompressionMethod::kAccelerated;
@@ -130,10 +177,16 @@ void AddCalibrateCommand(CLI::App& app) {
       bpm::ThrowInput("calibrate: --out " + a->out + " exists and is not a folder");
     bpm::ReaderOptions ro;
     ro.force_unit = a->force_unit;
-    std::vector<bpm::ForceCurve> curves;
-    for (const auto& f : a->data) {
-      const bpm::ImportResult r = bpm::ReadInstrumentFile(f, ro);
-      curves.insert(curves.end(), r.curves.begin(), r.curves.end());
+    std::vector<bpm::TestCurve> curves;
+    std::vector<std::string> curve_files;  // per curve, for the report
+    for (const auto& d : data) {
+      bpm::TextureTest test;  // uniaxial
+      if (d.kind == bpm::TextureTestKind::kPunch) test = punch;
+      if (d.kind == bpm::TextureTestKind::kBend) test = bend;
+      for (const bpm::ForceCurve& c : bpm::ReadInstrumentFile(d.path, ro).curves) {
+        curves.push_back({c, test});
+        curve_files.push_back(d.path);
+      }
     }
     bpm::Block block;
     if (a->block.empty()) {
@@ -143,6 +196,8 @@ void AddCalibrateCommand(CLI::App& app) {
     } else {
       block = bpm::LoadBlock(a->block);
     }
+    // A probe or span that does not fit this block is bad input, before the folder is made.
+    for (const auto& c : curves) bpm::CheckTextureTestFitsBlock(block, c.test);
     // Under mpirun every rank runs the same (deterministic) fit and the batches of simulations
     // are spread over the ranks; rank 0 reports and writes.
     MpiSession mpi;
@@ -171,7 +226,7 @@ void AddCalibrateCommand(CLI::App& app) {
       mpi.Abort(e.exit_code());
     }
     if (!lead) return;
-    bpm::WriteCalibrationOutputs(a->out, o, s, a->data);
+    bpm::WriteCalibrationOutputs(a->out, o, s, a->data, curve_files);
     std::cout << s.FullReport() << "calibrate: results in " << a->out << "\n";
   });
 

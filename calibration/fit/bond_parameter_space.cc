@@ -26,6 +26,16 @@ const char* Unit(BondParam p) {
   return "?";
 }
 
+const char* ShortName(BondParam p) {
+  switch (p) {
+    case BondParam::kNormalStiffness: return "sn";
+    case BondParam::kShearStiffness: return "st";
+    case BondParam::kCriticalNormal: return "sigma";
+    case BondParam::kCriticalShear: return "tau";
+    default: return "rb";
+  }
+}
+
 std::optional<BondParam> ParseBondParam(const std::string& s) {
   for (BondParam p : kAllBondParams)
     if (s == Name(p)) return p;

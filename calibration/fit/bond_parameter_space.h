@@ -25,6 +25,7 @@ inline constexpr std::array<BondParam, kBondParamCount> kAllBondParams = {
 
 const char* Name(BondParam p);   // the TOML key, e.g. "normal_stiffness_per_area"
 const char* Unit(BondParam p);   // "N/m^3", "Pa" or "m"
+const char* ShortName(BondParam p);  // the --fit alias: "sn", "st", "sigma", "tau", "rb"
 std::optional<BondParam> ParseBondParam(const std::string& s);  // s: key or short alias
 double Get(const BondParameters& b, BondParam p);
 void Set(BondParameters* b, BondParam p, double value);

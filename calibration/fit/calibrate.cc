@@ -237,6 +237,18 @@ void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
         if (b != a && f < static_cast<int>(st.stage1.size()))
           corr(a, b) = st.elastic.correlation(e, f);
       }
+    } else if (st.independent_strengths &&
+               index_in(st.stage2, fp.param) < static_cast<int>(st.stage2.size())) {
+      // Each strength its own factor: the root's covariance (strength_stage.h).
+      const int e2 = index_in(st.stage2, fp.param);
+      fp.relative_error = std::sqrt(st.strength_cov(e2, e2));
+      if (!(fp.relative_error < 1e100)) fp.relative_error = INFINITY;
+      for (int b = 0; b < n; ++b) {
+        const int f = index_in(st.stage2, s->parameters[b].param);
+        if (b != a && f < static_cast<int>(st.stage2.size()))
+          corr(a, b) = st.strength_cov(e2, f) /
+                       std::sqrt(st.strength_cov(e2, e2) * st.strength_cov(f, f));
+      }
     } else if (index_in(st.stage2, fp.param) < static_cast<int>(st.stage2.size())) {
       fp.relative_error = st.strength_log_error;
       for (int b = 0; b < n; ++b)
@@ -269,7 +281,21 @@ void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
     s->stages.push_back(e.str());
     e.str("");
   }
-  if (!st.stage2.empty()) {
+  if (!st.stage2.empty() && st.independent_strengths) {
+    e << "strength stage: each strength its own factor from the first fractures of "
+      << st.tests.size() << " tests (";
+    for (std::size_t k = 0; k < st.stage2.size(); ++k)
+      e << (k ? ", " : "") << Name(st.stage2[k]) << " x " << std::exp(st.strength_log_factors[k])
+        << " +- " << 100 * std::sqrt(st.strength_cov(k, k)) << " %";
+    e << "), " << st.evaluations - st.elastic.evaluations << " simulations; d ln P / d ln strength:";
+    for (std::size_t t = 0; t < st.tests.size(); ++t) {
+      e << " " << TestLabel(st.tests[t]) << " [";
+      for (std::size_t k = 0; k < st.stage2.size(); ++k)
+        e << (k ? ", " : "") << st.strength_sensitivity(t, k);
+      e << "] (sd " << st.strength_test_sd[t] << ")";
+    }
+    s->stages.push_back(e.str());
+  } else if (!st.stage2.empty()) {
     e << "strength stage: factor " << std::exp(st.strength_log_factor) << " on the start's "
       << "strength(s) (P: first fracture or highest force), " << st.strength_theta.size()
       << " simulations; d ln P / d ln strength = "
@@ -284,17 +310,29 @@ void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
         "estimate's");
 }
 
-// The measured curves with the instrument's trigger applied, each checked for a fit.
-std::vector<ForceCurve> PrepareCurves(const CalibrationOptions& o,
-                                      const std::vector<ForceCurve>& measured_in) {
+// The measured curves with the instrument's trigger applied, each checked for a fit, and each
+// test checked against the block before the first simulation. A curve of a test other than the
+// uniaxial one is named with its test, so that reports say which is which.
+std::vector<TestCurve> PrepareCurves(const CalibrationOptions& o,
+                                     const std::vector<TestCurve>& measured_in, const Block& block) {
   if (measured_in.empty()) ThrowInput("calibration: no measured curve");
-  std::vector<ForceCurve> measured;
-  for (const ForceCurve& c : measured_in) {
+  std::vector<TestCurve> measured;
+  for (const TestCurve& tc : measured_in) {
+    const ForceCurve& c = tc.curve;
+    std::string why;
+    if (!tc.test.IsValid(&why)) ThrowInput("calibration: curve '" + c.name + "': " + why);
+    if (tc.test.kind != TextureTestKind::kUniaxial &&
+        o.compression.method == CompressionMethod::kQuasiStatic)
+      ThrowInput("calibration: curve '" + c.name + "' is a " + TextureTestName(tc.test.kind) +
+                 " test, which the quasi-static method does not simulate: use method "
+                 "\"accelerated\" or \"explicit\"");
+    CheckTextureTestFitsBlock(block, tc.test);
     ValidateCurve(c);
-    ForceCurve t = ApplyTrigger(c, o.compression.trigger_force);
-    const Peak pk = FindPeak(t);
+    TestCurve t{ApplyTrigger(c, o.compression.trigger_force), tc.test};
+    if (tc.test.kind != TextureTestKind::kUniaxial) t.curve.name = TestLabel(tc.test) + ": " + c.name;
+    const Peak pk = FindPeak(t.curve);
     if (!(pk.force_N > 0.0)) ThrowInput("calibration: curve '" + c.name + "' has no positive peak");
-    if (t.time_s.size() < 5)
+    if (t.curve.time_s.size() < 5)
       ThrowInput("calibration: curve '" + c.name + "' has fewer than 5 points after the trigger");
     measured.push_back(std::move(t));
   }
@@ -399,6 +437,8 @@ void LocalFits(const CalibrationOptions& o, const ThetaBox& box, CurveObjective&
 struct Uncertainty {
   Eigen::MatrixXd cov, robust_cov;
   std::vector<double> null_weight;  // share of each parameter in the Jacobian's null space
+  Eigen::MatrixXd jacobian;         // at the optimum (empty when it could not be evaluated)
+  Eigen::VectorXd residuals;
 };
 
 // Sandwich covariance (J^T J)^+ J^T diag(r^2) J (J^T J)^+ x m / (m - n), pseudo-inverse by SVD.
@@ -421,7 +461,7 @@ Uncertainty EstimateUncertainty(const CalibrationOptions& o, const ThetaBox& box
   const int n = static_cast<int>(o.fit.size());
   const int m = obj.num_residuals();
   Uncertainty u{Eigen::MatrixXd::Constant(n, n, std::nan("")),
-                Eigen::MatrixXd::Constant(n, n, std::nan("")), std::vector<double>(n, 0.0)};
+                Eigen::MatrixXd::Constant(n, n, std::nan("")), std::vector<double>(n, 0.0), {}, {}};
   // Jacobian at the optimum (cached simulations), its SVD, and the covariance through Ceres.
   DemCost cost(&obj, box.hi, o.fd_step);
   Eigen::VectorXd res(m);
@@ -432,6 +472,8 @@ Uncertainty EstimateUncertainty(const CalibrationOptions& o, const ThetaBox& box
     s->notes.emplace_back("the Jacobian at the optimum could not be evaluated");
     return u;
   }
+  u.jacobian = J;
+  u.residuals = res;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
   for (int q = 0; q < n; ++q)
     if (svd.singularValues()[q] <= 1e-6 * svd.singularValues()[0])
@@ -540,19 +582,80 @@ void JudgeFit(const CalibrationOptions& o, const std::vector<ForceCurve>& raw,
   s->notes.push_back("no parameter is determined by an inadequate fit; suggestion: " + suggestion);
 }
 
+// Per test, the Fisher information of the whole-curve Jacobian's rows of its curves.
+std::vector<TestInformation> CurveInformation(const CurveObjective& obj, const Uncertainty& u) {
+  if (u.jacobian.size() == 0) return {};
+  const int tests = static_cast<int>(obj.tests().size());
+  std::vector<std::vector<int>> rows(tests);
+  for (int c = 0; c < static_cast<int>(obj.measured().size()); ++c)
+    for (std::size_t q = 0; q < obj.measured()[c].time_s.size(); ++q)
+      rows[obj.test_of_curve(c)].push_back(obj.first_row(c) + static_cast<int>(q));
+  std::vector<std::string> labels;
+  std::vector<Eigen::MatrixXd> fisher;
+  for (int t = 0; t < tests; ++t) {
+    labels.push_back(TestLabel(obj.tests()[t]));
+    fisher.push_back(FisherOfRows(u.jacobian, u.residuals, rows[t]));
+  }
+  return InformationByTest(labels, fisher);
+}
+
+// Per test, the staged fit's information: the elastic stage's (its Jacobian's rows of that
+// test's curves, over the stiffnesses) and the strength stage's (that test's feature
+// sensitivity b_t over its sd: b_t b_t^T / sd_t^2, over the strengths). A parameter that no
+// stage fits (R_B beside S_n) gets none.
+std::vector<TestInformation> StagedInformation(const CalibrationOptions& o,
+                                               const StagedFitResult& st) {
+  const int n = static_cast<int>(o.fit.size());
+  const int tests = static_cast<int>(st.tests.empty() ? st.elastic.information.size() - 1
+                                                      : st.tests.size());
+  if (tests <= 0) return {};
+  auto index_in = [&](BondParam p) {
+    return static_cast<int>(std::find(o.fit.begin(), o.fit.end(), p) - o.fit.begin());
+  };
+  std::vector<std::string> labels;
+  std::vector<Eigen::MatrixXd> fisher(tests, Eigen::MatrixXd::Zero(n, n));
+  for (int t = 0; t < tests; ++t) {
+    if (t + 1 < static_cast<int>(st.elastic.information.size())) {
+      const Eigen::MatrixXd& fe = st.elastic.information[t].fisher;
+      labels.push_back(st.elastic.information[t].test);
+      for (std::size_t a = 0; a < st.stage1.size(); ++a)
+        for (std::size_t b = 0; b < st.stage1.size(); ++b)
+          fisher[t](index_in(st.stage1[a]), index_in(st.stage1[b])) = fe(a, b);
+    } else {
+      labels.push_back(TestLabel(st.tests[t]));
+    }
+    if (st.strength_sensitivity.rows() == tests) {
+      const Eigen::VectorXd b = st.strength_sensitivity.row(t).transpose();
+      const double var = std::max(1e-300, st.strength_test_sd[t] * st.strength_test_sd[t]);
+      for (std::size_t a = 0; a < st.stage2.size(); ++a)
+        for (std::size_t c = 0; c < st.stage2.size(); ++c)
+          fisher[t](index_in(st.stage2[a]), index_in(st.stage2[c])) = b[a] * b[c] / var;
+    }
+  }
+  std::vector<TestInformation> info = InformationByTest(labels, fisher);
+  // One test's first fracture is one equation: it cannot set two strengths, whatever its local
+  // sensitivities say (a tension failure at sigma_c and a shear failure at a lower tau_c give
+  // the same P). So no test alone determines either when both are fitted.
+  if (st.stage2.size() > 1)
+    for (int t = 0; t < tests; ++t)
+      for (BondParam p : st.stage2) info[t].determined[index_in(p)] = 0;
+  return info;
+}
+
 }  // namespace
 
-CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<ForceCurve>& measured_in,
+CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<TestCurve>& measured_in,
                              const Block& block, const CalibrationProgress& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::string error;
   if (!o.IsValid(&error)) ThrowInput("calibration: " + error);
-  const std::vector<ForceCurve> measured = PrepareCurves(o, measured_in);
+  const std::vector<TestCurve> measured = PrepareCurves(o, measured_in, block);
   const int n = static_cast<int>(o.fit.size());
   const ThetaBox box = FitBox(o);
   CurveObjective obj(o, measured, block);
   CalibrationSummary s;
   s.measured = obj.measured();
+  for (const TestCurve& tc : measured) s.tests.push_back(tc.test);
 
   // Staged fit: its result is the start of an optional whole-curve polish.
   s.strategy = o.strategy;
@@ -587,15 +690,26 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
   const Uncertainty u = EstimateUncertainty(o, box, obj, best, &s);
   FillParameters(o, box, u, &s);
   if (is_staged) ApplyStagedErrors(staged, o, best.theta, staged_theta, &s);
+  s.information = is_staged ? StagedInformation(o, staged) : CurveInformation(obj, u);
   Identify(&s, u.cov);
+  for (const auto& line : WhatEachTestAdds(o.fit, s.information)) s.notes.push_back(line);
   if (o.profiles) CostProfiles(o, obj, best, progress, &s);
   s.simulated = obj.SimulatedCurves(best.theta);
-  JudgeFit(o, measured, &s);
+  std::vector<ForceCurve> triggered;
+  for (const TestCurve& tc : measured) triggered.push_back(tc.curve);
+  JudgeFit(o, triggered, &s);
   s.evaluations = obj.evaluations() + staged.evaluations;
   s.failed_evaluations = obj.failures() + staged.failed;
   for (const auto& note : obj.failure_notes()) s.notes.push_back("failed evaluation: " + note);
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return s;
+}
+
+CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<ForceCurve>& measured,
+                             const Block& block, const CalibrationProgress& progress) {
+  std::vector<TestCurve> curves;
+  for (const ForceCurve& c : measured) curves.push_back({c, o.compression.test});
+  return Calibrate(o, curves, block, progress);
 }
 
 std::string CalibrationSummary::BriefReport() const {
@@ -607,11 +721,45 @@ std::string CalibrationSummary::BriefReport() const {
   return s.str();
 }
 
+std::string CalibrationSummary::InformationTable() const {
+  if (information.empty()) return "";
+  std::ostringstream s;
+  s << "information by test: relative standard error of each parameter from that test's data "
+       "alone (and from all), '*' where it determines the parameter; eigenvalues of the Fisher "
+       "information in ln p\n";
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "%-24s", "test");
+  s << cell;
+  for (const auto& p : parameters) {
+    std::snprintf(cell, sizeof cell, " %12s", ShortName(p.param));
+    s << cell;
+  }
+  s << "   eigenvalues\n";
+  for (const TestInformation& t : information) {
+    std::snprintf(cell, sizeof cell, "%-24s", t.test.c_str());
+    s << cell;
+    for (std::size_t k = 0; k < t.relative_error.size(); ++k) {
+      if (std::isfinite(t.relative_error[k]) && t.relative_error[k] < 1e4)
+        std::snprintf(cell, sizeof cell, " %10.3g %%%s", 100 * t.relative_error[k],
+                      t.determined[k] ? "*" : " ");
+      else
+        std::snprintf(cell, sizeof cell, " %12s", "none ");
+      s << cell;
+    }
+    s << "  ";
+    for (int q = 0; q < t.eigenvalues.size(); ++q) s << " " << t.eigenvalues[q];
+    s << "\n";
+  }
+  return s.str();
+}
+
 std::string CalibrationSummary::FullReport() const {
   std::ostringstream s;
   s.precision(4);
   s << BriefReport() << "\n" << "strategy: " << ToString(strategy) << "; termination: "
     << termination << "\n";
+  for (std::size_t c = 0; c < measured.size() && c < tests.size(); ++c)
+    s << "curve " << c + 1 << ": " << measured[c].name << " [" << TestLabel(tests[c]) << "]\n";
   for (const auto& st : stages) s << "  " << st << "\n";
   s << "parameter                      value        std.error   rel.err   determined\n";
   for (const auto& p : parameters) {
@@ -624,6 +772,7 @@ std::string CalibrationSummary::FullReport() const {
   s << "Jacobian rank " << jacobian_rank << " of " << parameters.size() << ", condition number "
     << condition_number << "\n";
   s << "correlation:\n" << correlation << "\n";
+  s << InformationTable();
   for (const auto& n : notes) s << "note: " << n << "\n";
   return s.str();
 }

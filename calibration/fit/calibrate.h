@@ -23,6 +23,8 @@
 #include "calibration/compression/compression.h"
 #include "calibration/fit/bond_parameter_space.h"
 #include "calibration/fit/parallel_map.h"
+#include "calibration/fit/test_curve.h"
+#include "calibration/fit/test_information.h"
 #include "calibration/instrument/force_curve.h"
 
 namespace bpm {
@@ -93,16 +95,28 @@ struct CalibrationSummary {
   CalibrationStrategy strategy = CalibrationStrategy::kStaged;
   std::vector<std::string> stages;           // what each stage of a staged fit found
   std::vector<ForceCurve> measured;          // as fitted (after trigger)
+  std::vector<TextureTest> tests;            // the test of each measured curve
   std::vector<ForceCurve> simulated;         // at the optimum, on the grid
   // Whether the fitted set reproduces each curve (adequacy.h). When it does not, no parameter
   // is reported determined: the error bars would describe a model that is not the data's.
   Adequacy adequacy;
+  // What each test tells (test_information.h): one entry per distinct test, then "all tests";
+  // the staged fit's from its stages (the elastic stage's Jacobian rows of each test, each
+  // test's strength-feature sensitivity), the whole-curve fit's from its Jacobian's rows.
+  std::vector<TestInformation> information;
   std::string BriefReport() const;
   std::string FullReport() const;
+  std::string InformationTable() const;  // the information by test, one row per entry
 };
 
 using CalibrationProgress = std::function<void(const std::string& line)>;
 
+// A joint calibration: every curve with its own test (test_curve.h); options.compression.test
+// is not used. One objective over all curves, each weighing the same.
+CalibrationSummary Calibrate(const CalibrationOptions& options,
+                             const std::vector<TestCurve>& measured, const Block& block,
+                             const CalibrationProgress& progress = {});
+// Every curve of options.compression.test (uniaxial by default).
 CalibrationSummary Calibrate(const CalibrationOptions& options,
                              const std::vector<ForceCurve>& measured, const Block& block,
                              const CalibrationProgress& progress = {});

@@ -17,7 +17,8 @@
 namespace bpm {
 
 void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o,
-                             const CalibrationSummary& s, const std::vector<std::string>& data) {
+                             const CalibrationSummary& s, const std::vector<std::string>& data,
+                             const std::vector<std::string>& curve_files) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
   nlohmann::json j;
@@ -73,6 +74,36 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
   nlohmann::json all;
   for (BondParam p : kAllBondParams) all[Name(p)] = Get(s.fitted, p);
   j["bonds"] = all;
+  // Which test each curve is, with its fixture's sizes (SI): a joint fit's curves are not alike.
+  nlohmann::json tests = nlohmann::json::array();
+  for (std::size_t c = 0; c < s.tests.size(); ++c) {
+    const TextureTest& t = s.tests[c];
+    nlohmann::json e = {{"curve", c < s.measured.size() ? s.measured[c].name : ""},
+                        {"file", c < curve_files.size() ? curve_files[c] : ""},
+                        {"test", TextureTestName(t.kind)}, {"label", TestLabel(t)}};
+    if (t.kind == TextureTestKind::kPunch)
+      e["probe_diameter_m"] = t.probe_diameter;
+    if (t.kind == TextureTestKind::kBend) {
+      e["span_m"] = t.span;
+      e["knife_radius_m"] = t.knife_radius;
+      e["support_radius_m"] = t.support_radius;
+    }
+    tests.push_back(e);
+  }
+  j["curves"] = tests;
+  nlohmann::json info = nlohmann::json::array();
+  for (const TestInformation& t : s.information) {
+    nlohmann::json per = nlohmann::json::object();
+    for (std::size_t k = 0; k < t.relative_error.size() && k < s.parameters.size(); ++k)
+      per[Name(s.parameters[k].param)] = {
+          {"relative_error", std::isfinite(t.relative_error[k]) ? nlohmann::json(t.relative_error[k])
+                                                                : nlohmann::json(nullptr)},
+          {"determined", t.determined[k] != 0}};
+    std::vector<double> ev(t.eigenvalues.data(), t.eigenvalues.data() + t.eigenvalues.size());
+    info.push_back({{"test", t.test}, {"rank", t.rank}, {"fisher_eigenvalues", ev},
+                    {"parameters", per}});
+  }
+  j["information_by_test"] = info;
   WriteTextAtomically(d / "report.json", j.dump(2) + "\n");
 
   std::ostringstream meta;

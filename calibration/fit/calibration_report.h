@@ -1,6 +1,7 @@
 // The run folder of a calibration: calibrated.toml ([bonds] as compress/discharge read it, plus
 // a [calibration] table of metadata), report.json (values, standard errors, correlation, cost,
-// iterations, evaluations, wall time, identifiability), fit.svg (measured vs fitted, residuals).
+// iterations, evaluations, wall time, identifiability; each curve's test and fixture sizes, and
+// the information by test), fit.svg (measured vs fitted, residuals).
 #pragma once
 
 #include <string>
@@ -11,7 +12,8 @@ namespace bpm {
 
 void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& options,
                              const CalibrationSummary& summary,
-                             const std::vector<std::string>& data_files);
+                             const std::vector<std::string>& data_files,
+                             const std::vector<std::string>& curve_files = {});
 
 // `bpmcal validate`: calibrated values beside Table 1 with relative differences and the
 // reported standard errors, from a calibrated.toml or a report.json.

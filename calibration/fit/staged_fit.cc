@@ -2,6 +2,8 @@
 // and the strength stage (the peak-force root). See staged_fit.h.
 #include "calibration/fit/staged_fit.h"
 
+#include "calibration/fit/strength_stage.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -89,27 +91,6 @@ ForceCurve CutAtFraction(const ForceCurve& c, double fraction, double peak) {
   return out;
 }
 
-// Least-squares line g = a + b theta through the points; returns false with fewer than 2
-// distinct thetas.
-bool FitLine(const std::vector<double>& x, const std::vector<double>& y, double* a, double* b,
-             double* resid_sd) {
-  const int n = static_cast<int>(x.size());
-  if (n < 2) return false;
-  double mx = 0, my = 0;
-  for (int k = 0; k < n; ++k) mx += x[k], my += y[k];
-  mx /= n;
-  my /= n;
-  double sxx = 0, sxy = 0;
-  for (int k = 0; k < n; ++k) sxx += (x[k] - mx) * (x[k] - mx), sxy += (x[k] - mx) * (y[k] - my);
-  if (sxx <= 1e-300) return false;
-  *b = sxy / sxx;
-  *a = my - *b * mx;
-  double ss = 0;
-  for (int k = 0; k < n; ++k) ss += std::pow(y[k] - *a - *b * x[k], 2);
-  *resid_sd = n > 2 ? std::sqrt(ss / (n - 2)) : 0.0;
-  return true;
-}
-
 // Which fitted parameters each stage takes: stiffnesses (and R_B when S_n is fixed) to the
 // elastic stage, strengths to the strength stage.
 void AssignStages(const CalibrationOptions& o, StagedFitResult* r) {
@@ -127,28 +108,29 @@ void AssignStages(const CalibrationOptions& o, StagedFitResult* r) {
         "determines S_n R_B^2 only, and normal_stiffness_per_area is fitted");
 }
 
-// The measured curves after the trigger and their strength features (which also set where the
-// elastic part ends).
-struct MeasuredStrength {
-  std::vector<ForceCurve> curves;
-  std::vector<double> peak;  // N, the strength feature of each curve
-};
-
-MeasuredStrength MeasureStrength(const CalibrationOptions& o, const std::vector<ForceCurve>& raw,
+// The measured curves after the trigger, their strength features (which also set where the
+// elastic part ends) and tests, and the noise of each test's mean ln P_meas.
+MeasuredStrength MeasureStrength(const CalibrationOptions& o, const std::vector<TestCurve>& raw,
                                  const CalibrationProgress& progress, StagedFitResult* r) {
   const int window = std::max(1, o.peak_window);
   MeasuredStrength m;
-  double noise_var = 0.0;
-  for (const ForceCurve& c : raw) {
+  m.groups = GroupByTest(raw);
+  std::vector<double> noise_var(m.groups.tests.size(), 0.0);
+  std::vector<int> count(m.groups.tests.size(), 0);
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    const ForceCurve& c = raw[k].curve;
     ForceCurve t = ApplyTrigger(c, o.compression.trigger_force);
     const StrengthFeature ft = FindStrengthFeature(t.force_N, window, o.fracture_drop);
     r->measured_features.push_back(ft);
     m.peak.push_back(ft.force);
     const double sd = NoiseSd(t.force_N) / std::sqrt(static_cast<double>(window)) / ft.force;
-    noise_var += sd * sd;
+    noise_var[m.groups.of_curve[k]] += sd * sd;
+    ++count[m.groups.of_curve[k]];
     std::ostringstream line;
     line.precision(4);
-    line << "staged fit: curve '" << c.name << "': strength feature "
+    line << "staged fit: curve '" << c.name << "'"
+         << (raw[k].test.kind == TextureTestKind::kUniaxial ? "" : " (" + TestLabel(raw[k].test) + ")")
+         << ": strength feature "
          << (ft.fracture ? "first fracture" : "highest force (no fracture drop of ")
          << (ft.fracture ? "" : std::to_string(100 * o.fracture_drop) + " %)") << " at t = "
          << t.time_s[ft.index] << " s, " << ft.force << " N";
@@ -156,13 +138,14 @@ MeasuredStrength MeasureStrength(const CalibrationOptions& o, const std::vector<
     if (progress) progress(line.str());
     m.curves.push_back(std::move(t));
   }
-  // ln of the mean of the features' noise: n curves average it down.
-  r->peak_noise = std::sqrt(noise_var) / static_cast<double>(m.curves.size());
+  // Each test's n curves average its noise down (in ln P).
+  for (std::size_t t = 0; t < noise_var.size(); ++t)
+    m.noise.push_back(std::sqrt(noise_var[t]) / count[t]);
   return m;
 }
 
 // Stage 1: the stiffnesses from the elastic part of the curves, with unbreakable bonds.
-void ElasticStage(const CalibrationOptions& o, const std::vector<ForceCurve>& raw,
+void ElasticStage(const CalibrationOptions& o, const std::vector<TestCurve>& raw,
                   const MeasuredStrength& m, const Block& block,
                   const CalibrationProgress& progress, StagedFitResult* r) {
   CalibrationOptions e = o;
@@ -174,9 +157,9 @@ void ElasticStage(const CalibrationOptions& o, const std::vector<ForceCurve>& ra
   e.fd_step = std::min(o.fd_step, o.elastic_fd_step);
   e.global_samples = 0;
   e.profiles = false;
-  std::vector<ForceCurve> cut;
+  std::vector<TestCurve> cut;
   for (std::size_t c = 0; c < raw.size(); ++c)
-    cut.push_back(CutAtFraction(raw[c], o.elastic_fraction, m.peak[c]));
+    cut.push_back({CutAtFraction(raw[c].curve, o.elastic_fraction, m.peak[c]), raw[c].test});
   if (progress) {
     std::ostringstream line;
     line << "staged fit, elastic stage: " << e.fit.size() << " stiffness parameter(s) on the "
@@ -189,147 +172,9 @@ void ElasticStage(const CalibrationOptions& o, const std::vector<ForceCurve>& ra
   r->failed += r->elastic.failed_evaluations;
 }
 
-// How far the strength stage simulates: to the end of the measured curves, or, when every curve
-// has a first fracture, to twice its time: enough for a simulated fracture that comes up to
-// twice as late (the root search starts from there).
-double StrengthStageEnd(const MeasuredStrength& m, const StagedFitResult& r) {
-  double t_end = 0.0;
-  for (const auto& c : m.curves) t_end = std::max(t_end, c.time_s.back());
-  bool all_fractures = true;
-  double t_feature = 0.0;
-  for (std::size_t c = 0; c < m.curves.size(); ++c) {
-    all_fractures = all_fractures && r.measured_features[c].fracture;
-    t_feature = std::max(t_feature, m.curves[c].time_s[r.measured_features[c].index]);
-  }
-  return all_fractures ? std::min(t_end, 2.0 * t_feature) : t_end;
-}
-
-// The strength stage's function g(theta) = mean_c ln(P_sim,c / P_meas,c) at the strength
-// factor e^theta (NaN where the simulation fails), evaluated in batches side by side; every
-// evaluation is recorded in the result.
-class StrengthStage {
- public:
-  StrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, const Block& block,
-                const CalibrationProgress& progress, StagedFitResult* r)
-      : o_(o), m_(m), block_(block), progress_(progress), r_(r),
-        t_end_(StrengthStageEnd(m, *r)) {}
-
-  BondParameters ParamsAt(double theta) const {
-    BondParameters b = r_->fitted;
-    for (BondParam p : r_->stage2) Set(&b, p, Get(o_.start, p) * std::exp(theta));
-    return b;
-  }
-
-  void Evaluate(const std::vector<double>& thetas) {
-    std::vector<std::string> errors(thetas.size());
-    auto job = [&](int i) -> JobResult {
-      try {
-        return {G(thetas[i])};
-      } catch (const Error& e) {
-        errors[i] = e.what();  // only the process that ran it knows the message
-        return {};
-      }
-    };
-    const int count = static_cast<int>(thetas.size());
-    const std::vector<JobResult> res =
-        o_.map ? o_.map(count, job) : OpenMpMap(o_.threads, count, job);
-    for (int i = 0; i < count; ++i) Record(thetas[i], res[i].empty() ? std::nan("") : res[i][0],
-                                           errors[i]);
-  }
-
- private:
-  double G(double theta) const {
-    const int window = std::max(1, o_.peak_window);
-    CompressionOptions co = o_.compression;
-    co.threads = 1;
-    co.max_displacement = t_end_ * co.platen_speed * 1.02 + 2.0 * co.sample_displacement;
-    const CompressionResult res = RunCompression(block_, ParamsAt(theta), co);
-    double sum = 0.0;
-    for (std::size_t c = 0; c < m_.curves.size(); ++c) {
-      std::vector<double> grid;
-      for (double t : m_.curves[c].time_s)
-        if (t <= t_end_) grid.push_back(t);
-      const ForceCurve s = ResampleCurve(ForceCurve{"", res.time_s, {}, res.force_N, ""}, grid);
-      std::vector<double> f;
-      for (double x : s.force_N)
-        if (std::isfinite(x)) f.push_back(x);
-      sum += std::log(FindStrengthFeature(f, window, o_.fracture_drop).force / m_.peak[c]);
-    }
-    return sum / static_cast<double>(m_.curves.size());
-  }
-
-  void Record(double theta, double g, const std::string& error) {
-    ++r_->evaluations;
-    if (!std::isfinite(g)) {
-      ++r_->failed;
-      r_->notes.push_back("staged fit: strength evaluation at factor " +
-                          std::to_string(std::exp(theta)) + " failed: " +
-                          (error.empty() ? std::string("(on another MPI rank)") : error));
-    } else {
-      r_->strength_theta.push_back(theta);
-      r_->strength_g.push_back(g);
-    }
-    if (progress_) {
-      std::ostringstream line;
-      line.precision(4);
-      line << "staged fit, strength stage: factor " << std::exp(theta)
-           << " -> strength feature P " << (std::isfinite(g) ? 100 * (std::exp(g) - 1) : NAN)
-           << " % off the measured";
-      progress_(line.str());
-    }
-  }
-
-  const CalibrationOptions& o_;
-  const MeasuredStrength& m_;
-  const Block& block_;
-  const CalibrationProgress& progress_;
-  StagedFitResult* r_;
-  double t_end_;
-};
-
-// The root of g by lines through the points near the estimate, two new points per round;
-// returns the log strength factor and sets the slope, roughness and points used.
-double FindStrengthRoot(const CalibrationOptions& o, StrengthStage* stage, StagedFitResult* r) {
-  // Round 0: the start and a point where a proportional law (P ~ strength) puts the root.
-  stage->Evaluate({0.0});
-  if (r->strength_theta.empty())
-    ThrowSimulation("calibration: the simulation at the start point failed: " + r->notes.back());
-  double guess = -r->strength_g[0];
-  double half = 0.1;  // spacing of the second point of a round; halves each round to 0.02
-  for (int round = 0; round < o.strength_rounds; ++round) {
-    // Two points per round (they run side by side): the current root estimate and a second one
-    // `half` away towards the start, which keeps the line's slope well determined.
-    stage->Evaluate({guess, guess + (guess > 0 ? -half : half)});
-    // Line through the points within 2 half-widths of the estimate (at least the 3 nearest):
-    // far points see another part of the curve (e.g. a fracture past the simulated end).
-    std::vector<std::pair<double, int>> by_distance;
-    for (std::size_t k = 0; k < r->strength_theta.size(); ++k)
-      by_distance.emplace_back(std::abs(r->strength_theta[k] - guess), static_cast<int>(k));
-    std::sort(by_distance.begin(), by_distance.end());
-    std::vector<double> x, y;
-    for (const auto& [dist, k] : by_distance)
-      if (dist <= 2.0 * half || x.size() < 3)
-        x.push_back(r->strength_theta[k]), y.push_back(r->strength_g[k]);
-    double a = 0, b = 0, sd = 0;
-    if (!FitLine(x, y, &a, &b, &sd) || !(b > 0.05)) {
-      b = 1.0;  // no usable slope: assume the proportional law through the nearest point
-      a = y.front() - b * x.front();
-    }
-    const double next = -a / b;
-    r->strength_slope = b;
-    r->roughness = sd;
-    r->strength_points = static_cast<int>(x.size());
-    const bool converged = std::abs(next - guess) * b < o.strength_tolerance;
-    guess = next;
-    half = std::max(0.02, 0.5 * half);
-    if (converged && round >= 1) break;
-  }
-  return guess;
-}
-
 }  // namespace
 
-StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<ForceCurve>& raw,
+StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<TestCurve>& raw,
                              const Block& block, const CalibrationProgress& progress) {
   StagedFitResult r;
   r.fitted = o.start;
@@ -337,18 +182,8 @@ StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<Forc
   const MeasuredStrength measured = MeasureStrength(o, raw, progress, &r);
   if (!r.stage1.empty()) ElasticStage(o, raw, measured, block, progress, &r);
   if (r.stage2.empty()) return r;
-
-  // Stage 2: the strength factor from the strength features.
-  StrengthStage stage(o, measured, block, progress, &r);
-  const double guess = FindStrengthRoot(o, &stage, &r);
-  r.strength_log_factor = guess;
-  // Error of the root: the line's scatter (model roughness) over the points used plus the noise
-  // of the measured peak, both in ln P, divided by the slope.
-  const double var_g = r.roughness * r.roughness / std::max(1, r.strength_points) +
-                       r.roughness * r.roughness + r.peak_noise * r.peak_noise;
-  r.strength_log_error = std::sqrt(var_g) / std::max(r.strength_slope, 1e-12);
-  r.fitted = stage.ParamsAt(guess);
-  if (r.stage2.size() > 1)
+  RunStrengthStage(o, measured, block, progress, &r);
+  if (r.stage2.size() > 1 && !r.independent_strengths)
     r.notes.emplace_back(
         "staged fit: critical_normal_stress and critical_shear_stress were fitted "
         "as one factor (the peak force sets the strength level; their ratio is "

@@ -9,13 +9,23 @@
 //      least squares of calibrate.h, on the measured curves cut where the force first reaches
 //      `elastic_fraction` of P, with unbreakable bonds. Before the first failures the curve is
 //      smooth in the parameters, so Levenberg-Marquardt and its covariance are sound.
-//   2. Strength stage: with the stiffnesses of stage 1, one common factor on the fitted
-//      strengths (sigma_c, tau_c; their ratio stays at the start's) so that the simulated P
-//      matches the measured one: g(theta) = mean over curves of ln(P_sim / P_meas) = 0,
-//      solved by secant steps on a least-squares line through the evaluated points (the peak is
-//      rough in theta: the line averages the roughness, whose scatter enters the error bar).
+//   2. Strength stage: with the stiffnesses of stage 1, the strengths so that the simulated P of
+//      every test matches the measured one: one equation per test, g_t(theta) = mean over that
+//      test's curves of ln(P_sim / P_meas) = 0.
+//      - One strength fitted, or both with a single test: one common factor on the fitted
+//        strengths (sigma_c, tau_c; their ratio stays at the start's), the root of the mean of
+//        the g_t by secant steps on a least-squares line through the evaluated points (the
+//        peak is rough in theta: the line averages the roughness, whose scatter enters the
+//        error bar).
+//      - Both strengths and two or more tests (a joint fit: uniaxial and punch, say): each its
+//        own factor, the least-squares root of the g_t of a local affine model fitted to the
+//        evaluated points (the k-dimensional form of the line). The tests' features weigh the
+//        strengths differently (a punch fails the bonds at the probe's rim in shear), which
+//        is what tells sigma_c from tau_c.
 //      Peaks are taken on a moving average of `peak_window` samples, measured and simulated
 //      alike, so the force noise does not bias them upwards.
+//   The elastic stage takes every test's curve to its own 50 % of P, stacked: the slopes of
+//   the tests together set the stiffnesses.
 #pragma once
 
 #include <string>
@@ -24,6 +34,7 @@
 #include <Eigen/Core>
 
 #include "calibration/fit/calibrate.h"
+#include "calibration/fit/test_curve.h"
 
 namespace bpm {
 
@@ -46,12 +57,19 @@ struct StagedFitResult {
   double peak_noise = 0.0;                     // sd of ln P_meas from the force noise
   std::vector<double> strength_theta, strength_g;  // evaluated points of stage 2
   std::vector<StrengthFeature> measured_features;  // per curve
+  // The strength stage's equations, one per test (GroupByTest order), whichever mode it ran in.
+  std::vector<TextureTest> tests;
+  bool independent_strengths = false;          // each stage2 parameter its own factor
+  Eigen::VectorXd strength_log_factors;        // per stage2 parameter, ln(p / p_start)
+  Eigen::MatrixXd strength_cov;                // stage2 x stage2, in ln p
+  Eigen::MatrixXd strength_sensitivity;        // tests x stage2: d ln P_t / d ln p at the root
+  Eigen::VectorXd strength_test_sd;            // per test: sd of g_t (roughness and noise)
   int evaluations = 0, failed = 0;
   std::vector<std::string> notes;
 };
 
 StagedFitResult RunStagedFit(const CalibrationOptions& options,
-                             const std::vector<ForceCurve>& raw_curves, const Block& block,
+                             const std::vector<TestCurve>& raw_curves, const Block& block,
                              const CalibrationProgress& progress = {});
 
 StrengthFeature FindStrengthFeature(const std::vector<double>& force, int window, double drop);

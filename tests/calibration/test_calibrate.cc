@@ -77,7 +77,7 @@ TEST(CalibrationOptions, StartOutsideBoundsIsRejectedBeforeAnySimulation) {
   EXPECT_NE(why.find("critical_normal_stress"), std::string::npos) << why;
   EXPECT_NE(why.find("outside its bounds"), std::string::npos) << why;
   try {
-    Calibrate(o, {}, ShippedBlock());
+    Calibrate(o, std::vector<ForceCurve>{}, ShippedBlock());
     FAIL() << "expected an input error";
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kInput);
