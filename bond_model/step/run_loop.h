@@ -18,6 +18,7 @@
 
 #include "bond_model/io/checkpoint.h"
 #include "bond_model/step/simulation.h"
+#include "bond_model/step/thread_governor.h"
 
 namespace bpm {
 
@@ -26,6 +27,10 @@ struct RunLoopOptions {
   CheckpointOptions checkpoint;  // every N steps into dir; resume from resume_dir
   long long total_steps = -1;  // the step count at which the run ends; < 0: after_step decides
   double progress_every_s = 1.0;  // wall seconds between progress reports
+  // Adapt the team size to the machine's load (thread_governor.h), from the engine's thread
+  // count down; BPMCAL_ADAPTIVE_THREADS=0 in the environment keeps the count fixed.
+  bool adapt_threads = true;
+  ThreadGovernorOptions governor{};  // max_threads is taken from the engine
 };
 
 struct RunLoopProgress {
@@ -33,6 +38,7 @@ struct RunLoopProgress {
   long long total_steps = -1;   // as in RunLoopOptions
   double steps_per_second = 0;  // over this process's steps
   double seconds_left = -1;     // estimate; < 0 when total_steps is unknown
+  int threads = 1;              // the team size the governor keeps
 };
 
 struct RunLoopHooks {
@@ -55,14 +61,17 @@ class RunLoop {
   // Steps until total_steps or until after_step returns false.
   void Run();
   long long resumed_step() const { return resumed_step_; }  // -1 when started afresh
+  const ThreadGovernor& governor() const { return governor_; }
 
  private:
   void SaveCheckpoint();
   void MaybeReport();
+  void Govern();
   Simulation* sim_;
   RunLoopOptions options_;
   RunLoopHooks hooks_;
   CheckpointFolder folder_;
+  ThreadGovernor governor_;
   long long resumed_step_ = -1;
   long long first_step_ = 0;  // step count when Run began
   double started_ = 0, last_report_ = 0;  // wall seconds
