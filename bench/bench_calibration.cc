@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
     for (BondParam p : kAllBondParams) {
       CalibrationOptions oo = o;
       oo.fit = {p};
-      std::vector<ForceCurve> measured;
-      for (const auto& c : curves) measured.push_back(c);
+      std::vector<TestCurve> measured;
+      for (const auto& c : curves) measured.push_back({c, TextureTest{}});  // uniaxial
       CurveObjective obj(oo, measured, block);
       std::vector<Eigen::VectorXd> pts;
       for (double d : offsets) pts.push_back(Eigen::VectorXd::Constant(1, d));
