@@ -67,22 +67,26 @@ class PanelRenderer {
   void Render(std::ostringstream& out) {
     out << "<g class=\"panel\">\n";
     DrawTitleAndLabels(out);
-    DrawYTicks(out);
-    if (bars_)
-      DrawCategories(out);
-    else
-      DrawXTicks(out);
+    if (has_data_) {  // ticks on an empty panel would be invented numbers
+      DrawYTicks(out);
+      if (bars_)
+        DrawCategories(out);
+      else
+        DrawXTicks(out);
+    }
     out << "<clipPath id=\"bpmplot-clip-" << id_ << "\"><rect x=\"" << Num(left_) << "\" y=\""
         << Num(top_) << "\" width=\"" << Num(right_ - left_) << "\" height=\""
         << Num(bottom_ - top_) << "\"/></clipPath>\n";
     out << "<g clip-path=\"url(#bpmplot-clip-" << id_ << ")\">\n";
     DrawHLines(out);
+    DrawVLines(out);
     DrawAllSeries(out);
     out << "</g>\n";
     out << "<rect x=\"" << Num(left_) << "\" y=\"" << Num(top_) << "\" width=\""
         << Num(right_ - left_) << "\" height=\"" << Num(bottom_ - top_)
         << "\" fill=\"none\" stroke=\"#333\"/>\n";
     DrawLegend(out);
+    DrawNotes(out);
     out << "</g>\n";
   }
 
@@ -99,13 +103,21 @@ class PanelRenderer {
     }
     has_data_ = !ys.empty();
     for (double y : f_.hlines()) ys.push_back(y);
+    for (const auto& v : f_.vlines()) xs.push_back(v.first);
     if (bars_) {
       xr_ = {-0.5, std::max<double>(1.0, static_cast<double>(f_.categories().size())) - 0.5};
       if (!f_.y_axis().log) ys.push_back(0.0);  // bars stand on zero
     } else {
       xr_ = ResolveRange(f_.x_axis(), AutoRange(xs, f_.x_axis().log));
     }
-    yr_ = ResolveRange(f_.y_axis(), AutoRange(ys, f_.y_axis().log));
+    Range y_auto = AutoRange(ys, f_.y_axis().log);
+    // Bars of non-negative values stand on the axis: no padding (nor a -1 tick) below zero.
+    if (bars_ && !f_.y_axis().log && !ys.empty() &&
+        *std::min_element(ys.begin(), ys.end()) >= 0.0) {
+      y_auto.lo = 0.0;
+      if (!(y_auto.hi > 0.0)) y_auto.hi = 1.0;
+    }
+    yr_ = ResolveRange(f_.y_axis(), y_auto);
   }
 
   bool XLog() const { return f_.x_axis().log && !bars_; }
@@ -141,7 +153,8 @@ class PanelRenderer {
         << EscapeXml(f_.y_axis().label) << "</text>\n";
     if (!has_data_)
       out << "<text class=\"nodata\" x=\"" << Num(cx) << "\" y=\"" << Num(cy)
-          << "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#888\">no data</text>\n";
+          << "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#666\">" << EscapeXml(f_.empty_note())
+          << "</text>\n";
   }
 
   void DrawYTicks(std::ostringstream& out) const {
@@ -191,6 +204,17 @@ class PanelRenderer {
       out << "<line class=\"hline\" x1=\"" << Num(left_) << "\" y1=\"" << Num(MapY(y)) << "\" x2=\""
           << Num(right_) << "\" y2=\"" << Num(MapY(y))
           << "\" stroke=\"#555\" stroke-dasharray=\"2,3\"/>\n";
+    }
+  }
+
+  void DrawVLines(std::ostringstream& out) const {
+    for (const auto& [x, label] : f_.vlines()) {
+      if (!Usable(x, XLog())) continue;
+      out << "<line class=\"vline\" x1=\"" << Num(MapX(x)) << "\" y1=\"" << Num(top_) << "\" x2=\""
+          << Num(MapX(x)) << "\" y2=\"" << Num(bottom_)
+          << "\" stroke=\"#555\" stroke-dasharray=\"4,3\"/>\n";
+      out << "<text class=\"vline-label\" x=\"" << Num(MapX(x) + 3) << "\" y=\"" << Num(top_ + 12)
+          << "\" font-size=\"11\" fill=\"#333\">" << EscapeXml(label) << "</text>\n";
     }
   }
 
@@ -262,7 +286,7 @@ class PanelRenderer {
     }
   }
 
-  void DrawLegend(std::ostringstream& out) const {
+  void DrawLegend(std::ostringstream& out) {
     std::vector<std::pair<std::string, std::size_t>> entries;
     std::size_t longest = 0;
     for (std::size_t k = 0; k < f_.series().size(); ++k) {
@@ -274,7 +298,8 @@ class PanelRenderer {
     if (entries.empty()) return;
     const double w = 34 + kCharWidth * static_cast<double>(longest), row = 16;
     const double h = row * static_cast<double>(entries.size()) + 6;
-    const auto [x, y] = LegendCorner(w, h);
+    const auto [x, y] = LegendCorner(w, h, {});
+    legend_box_ = {x, y, w, h};
     out << "<g class=\"legend\"><rect x=\"" << Num(x) << "\" y=\"" << Num(y) << "\" width=\""
         << Num(w) << "\" height=\"" << Num(h)
         << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
@@ -314,13 +339,40 @@ class PanelRenderer {
     return n;
   }
 
-  // The corner (top right, top left, bottom right, bottom left) where the legend hides least.
-  std::pair<double, double> LegendCorner(double w, double h) const {
+  // The box of the notes (fitted values and the like), in the corner the legend left.
+  void DrawNotes(std::ostringstream& out) const {
+    if (f_.notes().empty()) return;
+    std::size_t longest = 0;
+    for (const auto& n : f_.notes()) longest = std::max(longest, n.size());
+    const double w = 12 + 6.6 * static_cast<double>(longest), row = 15;
+    const double h = row * static_cast<double>(f_.notes().size()) + 6;
+    const auto [x, y] = LegendCorner(w, h, legend_box_);
+    out << "<g class=\"notes\"><rect x=\"" << Num(x) << "\" y=\"" << Num(y) << "\" width=\""
+        << Num(w) << "\" height=\"" << Num(h)
+        << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
+    for (std::size_t k = 0; k < f_.notes().size(); ++k)
+      out << "<text class=\"note\" x=\"" << Num(x + 6) << "\" y=\""
+          << Num(y + 14 + row * static_cast<double>(k)) << "\" font-size=\"11\">"
+          << EscapeXml(f_.notes()[k]) << "</text>\n";
+    out << "</g>\n";
+  }
+
+  struct Box {
+    double x = 0, y = 0, w = 0, h = 0;
+    bool Overlaps(double bx, double by, double bw, double bh) const {
+      return w > 0 && bx < x + w && x < bx + bw && by < y + h && y < by + bh;
+    }
+  };
+
+  // The corner (top right, top left, bottom right, bottom left) where a box hides least, away
+  // from `taken` (the legend, for the notes).
+  std::pair<double, double> LegendCorner(double w, double h, Box taken) const {
     const double xs[] = {right_ - w - 8, left_ + 8}, ys[] = {top_ + 8, bottom_ - h - 8};
     std::pair<double, double> best{xs[0], ys[0]};
     int best_count = -1;
     for (double y : ys)
       for (double x : xs) {
+        if (taken.Overlaps(x, y, w, h)) continue;
         const int c = CoveredPoints(x, y, w, h);
         if (best_count < 0 || c < best_count) best = {x, y}, best_count = c;
       }
@@ -349,6 +401,7 @@ class PanelRenderer {
   int id_;
   bool bars_;
   bool has_data_ = false;
+  Box legend_box_;
   double x0_, y0_, left_, top_, right_, bottom_;
   Range xr_, yr_;
 };
@@ -467,6 +520,21 @@ Figure& Figure::AddBars(const std::string& name, std::vector<std::string> catego
 
 Figure& Figure::AddHLine(double y) {
   hlines_.push_back(y);
+  return *this;
+}
+
+Figure& Figure::AddVLine(double x, std::string label) {
+  vlines_.emplace_back(x, std::move(label));
+  return *this;
+}
+
+Figure& Figure::AddNote(std::string line) {
+  notes_.push_back(std::move(line));
+  return *this;
+}
+
+Figure& Figure::SetEmptyNote(std::string note) {
+  empty_note_ = note.empty() ? "no data" : std::move(note);
   return *this;
 }
 

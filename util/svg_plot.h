@@ -2,7 +2,9 @@
 // charts, a legend, 1-2-5 axis ticks, automatic padded ranges, optional log axes, and several
 // panels stacked vertically (a fit above its residuals). Non-finite values are skipped: a NaN in
 // a line series breaks the line into separate pieces, an empty series draws nothing and its
-// legend entry says "(no data)".
+// legend entry says "(no data)". A panel with no usable point at all draws no ticks (an axis
+// invented for nothing, such as -1..1, reads as data) and says in its plot area why it is empty:
+// SetEmptyNote("no granule has landed on the ground yet (t = 0.02 s)"), "no data" by default.
 //
 //   bpm::plot::Figure fit("Uniaxial compression", "Time (s)", "Force (N)");
 //   fit.AddLine("experiment", t, f_exp);
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "util/plot_axis.h"
@@ -64,6 +67,12 @@ class Figure {
                   std::vector<double> values);
   // A thin horizontal reference line across the panel (e.g. zero under residuals).
   Figure& AddHLine(double y);
+  // What is missing and why, drawn in the plot area when no series has a usable point.
+  Figure& SetEmptyNote(std::string note);
+  // A thin vertical line at x with a short label at its top (a feature of a curve).
+  Figure& AddVLine(double x, std::string label);
+  // A line of text in a box in the corner the legend leaves free (e.g. fitted values).
+  Figure& AddNote(std::string line);
 
   const std::string& title() const { return title_; }
   const Axis& x_axis() const { return x_; }
@@ -71,6 +80,9 @@ class Figure {
   const std::vector<Series>& series() const { return series_; }
   const std::vector<std::string>& categories() const { return categories_; }
   const std::vector<double>& hlines() const { return hlines_; }
+  const std::string& empty_note() const { return empty_note_; }
+  const std::vector<std::pair<double, std::string>>& vlines() const { return vlines_; }
+  const std::vector<std::string>& notes() const { return notes_; }
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -86,6 +98,9 @@ class Figure {
   std::vector<Series> series_;
   std::vector<std::string> categories_;
   std::vector<double> hlines_;
+  std::string empty_note_ = "no data";
+  std::vector<std::pair<double, std::string>> vlines_;
+  std::vector<std::string> notes_;
   int width_ = 720;
   int height_ = 440;
 };

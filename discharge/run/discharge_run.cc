@@ -13,11 +13,11 @@
 #include "bond_model/step/run_loop.h"
 #include "discharge/run/discharge_checkpoint.h"
 #include "discharge/run/discharge_h5.h"
+#include "discharge/run/discharge_plots.h"
 #include "discharge/run/discharge_run.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/manifest.h"
-#include "util/svg_plot.h"
 
 namespace bpm {
 namespace {
@@ -138,21 +138,14 @@ void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s,
   std::ostringstream flow, broken, zones, land;
   flow << "time_s,landed_mass_kg,mass_flow_kg_per_s,wheel_torque_nm\n";
   broken << "time_s,broken_bonds,freed_mass_fraction\n";
-  std::vector<double> t, q;
   for (const DischargeSample& x : s.samples) {
     flow << x.time << ',' << x.landed_mass << ',' << x.mass_flow << ',' << x.wheel_torque << '\n';
     broken << x.time << ',' << x.broken_bonds << ',' << x.freed_mass_fraction << '\n';
-    t.push_back(x.time);
-    q.push_back(1e3 * x.mass_flow);
   }
   zones << "zone,start_m,end_m,mass_kg\n";
-  std::vector<std::string> names;
-  std::vector<double> grams;
   for (std::size_t k = 0; k < s.zone_masses.size(); ++k) {
     const double a = o.zones.start + k * o.zones.length;
     zones << k + 1 << ',' << a << ',' << a + o.zones.length << ',' << s.zone_masses[k] << '\n';
-    names.push_back(std::to_string(k + 1));
-    grams.push_back(1e3 * s.zone_masses[k]);
   }
   land << "time_s,ground_coordinate_m,mass_kg\n";
   for (const GroundLanding& g : s.landings) land << g.time << ',' << g.coordinate << ',' << g.mass << '\n';
@@ -164,12 +157,8 @@ void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s,
   WriteTextAtomically(dir / kBrokenBondsCsv, log);
   WriteTextAtomically(dir / "zone_masses.csv", zones.str());
   WriteTextAtomically(dir / "landings.csv", land.str());
-  plot::Figure f("Mass flow onto the ground", "Time (s)", "Mass flow (g/s)");
-  f.AddLine("simulation", t, q);
-  f.Save(dir / "mass_flow.svg");
-  plot::Figure z("Mass per statistics zone", "Zone", "Mass (g)");
-  z.AddBars("simulation", names, grams);
-  z.Save(dir / "zone_masses.svg");
+  MassFlowFigure(s).Save(dir / "mass_flow.svg");
+  ZoneMassFigure(s, o.zones).Save(dir / "zone_masses.svg");
 }
 
 // {"kick": [thread 0, thread 1, ...], "forces": [...], "gather": [...]}

@@ -314,5 +314,41 @@ TEST(Figure, SaveWritesTheFileAndNoTemporary) {
   EXPECT_EQ(files, 1);
 }
 
+
+// An empty panel states what is missing instead of inventing an axis such as -1..1.
+TEST(Figure, EmptyPanelDrawsItsNoteAndNoTicks) {
+  Figure f("Mass flow", "Time (s)", "Mass flow (g/s)");
+  f.AddLine("simulation", {}, {}).SetEmptyNote("nothing has landed yet (t = 0.02 s)");
+  const std::string svg = f.ToSvg();
+  EXPECT_EQ(XmlProblem(svg), "");
+  EXPECT_NE(svg.find(">nothing has landed yet (t = 0.02 s)</text>"), std::string::npos);
+  EXPECT_EQ(Count(svg, "class=\"xtick\""), 0);
+  EXPECT_EQ(Count(svg, "class=\"ytick\""), 0);
+  EXPECT_EQ(svg.find(">-1</text>"), std::string::npos);
+}
+
+TEST(Figure, EmptyBarChartDrawsItsNoteAndNoCategories) {
+  Figure f("Zones", "Zone", "Mass (g)");
+  f.SetEmptyNote("no zone has mass");
+  f.AddBars("simulation", {"1", "2"}, {kNaN, kNaN});
+  const std::string svg = f.ToSvg();
+  EXPECT_NE(svg.find(">no zone has mass</text>"), std::string::npos);
+  EXPECT_EQ(Count(svg, "class=\"xtick\""), 0);
+  EXPECT_EQ(Count(svg, "class=\"ytick\""), 0);
+}
+
+// Bars stand on zero: zero bars or positive bars get no tick below zero.
+TEST(Figure, BarsOfNonNegativeValuesHaveNoNegativeTicks) {
+  for (const std::vector<double>& values :
+       {std::vector<double>{0.0, 0.0, 0.0}, std::vector<double>{0.0, 2.0, 5.0}}) {
+    Figure f("Zones", "Zone", "Mass (g)");
+    f.AddBars("simulation", {"1", "2", "3"}, values);
+    const std::string svg = f.ToSvg();
+    EXPECT_FALSE(std::regex_search(svg, std::regex("class=\"ytick\"[^>]*>-[0-9.]+</text>")))
+        << svg;
+    EXPECT_TRUE(std::regex_search(svg, std::regex("class=\"ytick\"[^>]*>0</text>")));
+  }
+}
+
 }  // namespace
 }  // namespace bpm::plot
