@@ -85,13 +85,15 @@ void CheckCoded(const CsvTable& t, std::size_t r, int col, const Factor& f, doub
 }
 
 std::vector<Factor> ResolveFactors(const CsvTable& t, const std::vector<std::string>& names,
-                                   const std::vector<int>& cols, const std::string& coding_file) {
+                                   const std::vector<int>& cols, const AnalyzeOptions& o) {
+  const std::string& coding_file = o.coding_file;
   std::vector<Factor> coding;
   if (!coding_file.empty()) coding = FactorsFromCodingTable(ReadCsv(coding_file));
   std::vector<Factor> factors;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (coding_file.empty()) {
       factors.push_back(InferFactor(t, names[i], cols[i]));
+      if (o.describe_factor) o.describe_factor(&factors.back());
       continue;
     }
     auto it = std::find_if(coding.begin(), coding.end(),
@@ -173,7 +175,7 @@ DoeData LoadDoeData(const std::string& path, const AnalyzeOptions& o) {
   std::vector<int> rcols;
   for (const auto& n : o.responses) rcols.push_back(t.RequireColumn(n));
   if (t.rows.empty()) ThrowInputAt(path, t.header_line, "", "the table has a header but no runs");
-  d.factors = ResolveFactors(t, names, cols, o.coding_file);
+  d.factors = ResolveFactors(t, names, cols, o);
   d.coded.resize(static_cast<Eigen::Index>(t.rows.size()), static_cast<Eigen::Index>(names.size()));
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     for (std::size_t f = 0; f < names.size(); ++f) {

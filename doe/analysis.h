@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct AnalyzeOptions {
   std::vector<std::string> factors;     // factor names; empty: every NAME_coded column, or
                                         // else the columns X1, X2, ...
   std::string coding_file;              // optional coding table (natural units, levels)
+  // Gives a long name and unit to a factor the input leaves bare (no coding table: a plan's
+  // columns carry names only); the caller knows what its names mean (`doe run`'s discharge
+  // factors, apps/bpmcal/cmd_doe.cc). Unset: bare factors keep their coded names.
+  std::function<void(Factor*)> describe_factor;
   std::vector<Goal> goals;              // optional desirability goals
   bool reduce = false;                  // backward elimination keeping hierarchy
   double alpha = 0.05;                  // p above which a term leaves (with reduce)

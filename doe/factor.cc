@@ -83,7 +83,9 @@ std::string Factor::NaturalText(double coded) const {
 
 std::string Factor::Label() const {
   const std::string base = description.empty() ? name : description;
-  return unit.empty() ? base : base + " (" + unit + ")";
+  // Tables spell degrees "deg" (ASCII); a plot shows the sign.
+  const std::string shown = unit == "deg" || unit == "degree" || unit == "degrees" ? "\u00b0" : unit;
+  return shown.empty() ? base : base + " (" + shown + ")";
 }
 
 Factor ParseFactorSpec(const std::string& spec) {

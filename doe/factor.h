@@ -33,7 +33,7 @@ struct Factor {
   // Natural value as text: a number (6 significant digits) for continuous factors, the level name
   // for categorical ones (the nearest level, with the coded value when it is not exactly a level).
   std::string NaturalText(double coded) const;
-  // "name (unit)" or "description (unit)" for axis labels.
+  // "name (unit)" or "description (unit)" for axis labels; a unit "deg" shows as "°".
   std::string Label() const;
 };
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "util/svg_plot.h"
@@ -122,7 +123,9 @@ std::string Text(double x, double y, const std::string& text, const std::string&
          EscapeXml(text) + "</text>\n";
 }
 
-std::string AxesAndTicks(const ContourAxis& x, const ContourAxis& y, const Frame& fr) {
+// y_label: false on the panels right of the first, which share its y axis.
+std::string AxesAndTicks(const ContourAxis& x, const ContourAxis& y, const Frame& fr,
+                         bool y_label) {
   std::string out = "<rect x=\"" + Num(fr.left) + "\" y=\"" + Num(fr.top) + "\" width=\"" +
                     Num(fr.w) + "\" height=\"" + Num(fr.h) + "\" fill=\"none\" stroke=\"#000\"/>\n";
   for (const auto& [pos, label] : x.ticks) {
@@ -138,6 +141,7 @@ std::string AxesAndTicks(const ContourAxis& x, const ContourAxis& y, const Frame
     out += Text(fr.left - 8, py + 4, label, "text-anchor=\"end\"");
   }
   out += Text(fr.left + fr.w / 2, fr.top + fr.h + 40, x.label, "text-anchor=\"middle\"");
+  if (!y_label) return out;
   const double yx = 18, yy = fr.top + fr.h / 2;
   out += Text(yx, yy, y.label,
               "text-anchor=\"middle\" transform=\"rotate(-90 " + Num(yx) + " " + Num(yy) + ")\"");
@@ -158,6 +162,18 @@ std::string Legend(const std::vector<double>& edges, double step, const Frame& f
     if (b > 0) out += Text(x + w + 4, y + h + 4, plot::FormatTick(edges[b], step), "");
   }
   return out;
+}
+
+// v(i, j) = f(x_lo + i dx, y_lo + j dy), stored at j n + i.
+std::vector<double> SampleGrid(const std::function<double(double, double)>& f,
+                               const ContourAxis& x, const ContourAxis& y, int n, double dx,
+                               double dy) {
+  std::vector<double> v(static_cast<std::size_t>(n) * n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i)
+      v[static_cast<std::size_t>(j) * n + i] = f(x.lo + i * dx, y.lo + j * dy);
+  }
+  return v;
 }
 
 std::string Points(const std::vector<std::pair<double, double>>& points, const Frame& fr) {
@@ -224,15 +240,21 @@ ContourAxis AxisForFactor(const Factor& f) {
 
 std::string ContourSvg(const std::function<double(double, double)>& f, const ContourAxis& x,
                        const ContourAxis& y, const ContourPlotOptions& o) {
+  return ContourPanelsSvg({ContourPanel{"", f, o.points}}, x, y, o);
+}
+
+std::string ContourPanelsSvg(const std::vector<ContourPanel>& panels, const ContourAxis& x,
+                             const ContourAxis& y, const ContourPlotOptions& o) {
   const int n = std::max(3, o.grid);
   const double dx = (x.hi - x.lo) / (n - 1), dy = (y.hi - y.lo) / (n - 1);
-  std::vector<double> v(static_cast<std::size_t>(n) * n);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i)
-      v[static_cast<std::size_t>(j) * n + i] = f(x.lo + i * dx, y.lo + j * dy);
+  std::vector<std::vector<double>> grids;
+  for (const ContourPanel& p : panels) grids.push_back(SampleGrid(p.f, x, y, n, dx, dy));
+  double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;
+  for (const auto& v : grids) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    vmin = std::min(vmin, *lo);
+    vmax = std::max(vmax, *hi);
   }
-  const auto [vmin_it, vmax_it] = std::minmax_element(v.begin(), v.end());
-  const double vmin = *vmin_it, vmax = *vmax_it;
   std::vector<double> levels = plot::NiceTicks(vmin, vmax, o.max_levels);
   levels.erase(std::remove_if(levels.begin(), levels.end(),
                               [&](double l) { return l <= vmin || l >= vmax; }),
@@ -241,15 +263,26 @@ std::string ContourSvg(const std::function<double(double, double)>& f, const Con
   std::vector<double> edges{vmin - 1.0};  // outer bands reach beyond the data
   edges.insert(edges.end(), levels.begin(), levels.end());
   edges.push_back(vmax + 1.0);
-  const Frame fr{80, 40, o.width - 200.0, o.height - 110.0, x.lo, x.hi, y.lo, y.hi};
+  const bool titled = std::any_of(panels.begin(), panels.end(),
+                                  [](const ContourPanel& p) { return !p.title.empty(); });
+  const double pw = o.width - 200.0, gap = 70.0, top = titled ? 58.0 : 40.0;
+  const double np = static_cast<double>(std::max<std::size_t>(1, panels.size()));
+  const double width = 80.0 + np * pw + (np - 1) * gap + 120.0, height = o.height + top - 40.0;
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o.width << "\" height=\""
-      << o.height << "\" viewBox=\"0 0 " << o.width << " " << o.height
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Num(width) << "\" height=\""
+      << Num(height) << "\" viewBox=\"0 0 " << Num(width) << " " << Num(height)
       << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << Text(o.width / 2.0, 22, o.title, "text-anchor=\"middle\" font-weight=\"bold\"")
-      << Bands(v, n, n, dx, dy, edges, fr) << Lines(v, n, n, dx, dy, levels, step, fr)
-      << AxesAndTicks(x, y, fr) << Points(o.points, fr) << Legend(edges, step, fr, o.value_label)
-      << "</svg>\n";
+      << Text(width / 2.0, 22, o.title, "text-anchor=\"middle\" font-weight=\"bold\"");
+  Frame fr{};
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    fr = Frame{80.0 + k * (pw + gap), top, pw, o.height - 110.0, x.lo, x.hi, y.lo, y.hi};
+    if (!panels[k].title.empty())
+      svg << Text(fr.left + fr.w / 2, top - 10, panels[k].title,
+                  "class=\"panel-title\" text-anchor=\"middle\"");
+    svg << Bands(grids[k], n, n, dx, dy, edges, fr) << Lines(grids[k], n, n, dx, dy, levels, step, fr)
+        << AxesAndTicks(x, y, fr, k == 0) << Points(panels[k].points, fr);
+  }
+  svg << Legend(edges, step, fr, o.value_label) << "</svg>\n";
   return svg.str();
 }
 

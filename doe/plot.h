@@ -54,4 +54,18 @@ std::string HeatColor(double t);
 std::string ContourSvg(const std::function<double(double x, double y)>& f, const ContourAxis& x,
                        const ContourAxis& y, const ContourPlotOptions& options);
 
+// One panel of a contour figure: the surface at one level of a categorical factor held fixed
+// (titled with the level's name), with the design points that lie on it.
+struct ContourPanel {
+  std::string title;
+  std::function<double(double x, double y)> f;
+  std::vector<std::pair<double, double>> points;  // coded x, y
+};
+
+// Panels side by side over the same axes with one colour scale and legend, so that the levels
+// compare by colour. options.points is ignored (each panel has its own); options.width is the
+// width one panel would have alone.
+std::string ContourPanelsSvg(const std::vector<ContourPanel>& panels, const ContourAxis& x,
+                             const ContourAxis& y, const ContourPlotOptions& options);
+
 }  // namespace bpm::doe

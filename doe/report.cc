@@ -1,11 +1,10 @@
 #include "doe/report.h"
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "doe/plot.h"
+#include "doe/surface_plots.h"
 #include "util/atomic_file.h"
 #include "util/version.h"
 
@@ -115,59 +114,6 @@ json SolutionJson(const Analysis& a, const DesirabilitySolution& s,
   return j;
 }
 
-std::string FileSafe(const std::string& name) {
-  std::string out = name;
-  for (char& c : out)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return out;
-}
-
-// One contour map: response r over factors i and j, the other factors at coded 0.
-fs::path WritePlot(const Analysis& a, const ResponseAnalysis& r, Eigen::Index i, Eigen::Index j,
-                   const fs::path& dir) {
-  const auto& factors = a.data.factors;
-  const Eigen::Index k = static_cast<Eigen::Index>(factors.size());
-  ContourPlotOptions o;
-  std::string fixed;
-  for (Eigen::Index f = 0; f < k; ++f) {
-    if (f == i || f == j) continue;
-    fixed += (fixed.empty() ? "" : ", ") + factors[f].name + " = " + factors[f].NaturalText(0.0);
-  }
-  o.title = r.name + " over " + factors[i].name + " and " + factors[j].name +
-            (fixed.empty() ? "" : " (" + fixed + ")");
-  o.value_label = r.name;
-  for (Eigen::Index run = 0; run < a.data.coded.rows(); ++run) {
-    bool on_slice = true;  // design points lying in the plotted plane
-    for (Eigen::Index f = 0; f < k; ++f) {
-      if (f != i && f != j && std::abs(a.data.coded(run, f)) > 1e-9) on_slice = false;
-    }
-    if (on_slice) o.points.emplace_back(a.data.coded(run, i), a.data.coded(run, j));
-  }
-  const Fit& fit = r.Final().fit;
-  auto surface = [&](double x, double y) {
-    Eigen::VectorXd c = Eigen::VectorXd::Zero(k);
-    c(i) = x;
-    c(j) = y;
-    return fit.Predict(c);
-  };
-  fs::path path = dir / ("contour_" + FileSafe(r.name) + "_" + FileSafe(factors[i].name) + "_" +
-                         FileSafe(factors[j].name) + ".svg");
-  WriteTextAtomically(path,
-                      ContourSvg(surface, AxisForFactor(factors[i]), AxisForFactor(factors[j]), o));
-  return path;
-}
-
-std::vector<fs::path> WritePlots(const Analysis& a, const fs::path& dir) {
-  std::vector<fs::path> paths;
-  const Eigen::Index k = static_cast<Eigen::Index>(a.data.factors.size());
-  for (const auto& r : a.responses) {
-    for (Eigen::Index i = 0; i < k; ++i) {
-      for (Eigen::Index j = i + 1; j < k; ++j) paths.push_back(WritePlot(a, r, i, j, dir));
-    }
-  }
-  return paths;
-}
-
 }  // namespace
 
 std::string CodedEquation(const Anova& a, int digits) {
@@ -268,7 +214,7 @@ std::vector<fs::path> WriteAnalysis(const Analysis& a, const fs::path& dir) {
     paths.push_back(dir / "optimum.json");
     WriteTextAtomically(paths.back(), OptimumJson(a).dump(2) + "\n");
   }
-  for (const auto& p : WritePlots(a, dir)) paths.push_back(p);
+  for (const auto& p : WriteSurfacePlots(a, dir)) paths.push_back(p);
   return paths;
 }
 

@@ -3,7 +3,7 @@
 //                 statistics, reduced models, disagreements with a published table
 //   anova.md      the same as tables a person can read, Design-Expert's layout
 //   optimum.json  the desirability optimum, continuous and per categorical level (with goals)
-//   contour_<response>_<A>_<B>.svg  the response over each pair of factors, the others at 0
+//   contour_<response>_<A>_<B>.svg  the response over each pair of factors (surface_plots.h)
 // All files are written atomically.
 #pragma once
 

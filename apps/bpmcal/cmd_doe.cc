@@ -58,15 +58,36 @@ struct RunArgs {
 
 enum class Target { kSpeed, kSection, kAngle };
 
+// The discharge setting a plan column name stands for: a name containing 'speed', 'section' or
+// 'shape', 'angle'. False when it names none.
+bool MatchTarget(const std::string& name, Target* target) {
+  const std::string n = bpm::Lowercase(name);
+  if (n.find("speed") != std::string::npos) *target = Target::kSpeed;
+  else if (n.find("section") != std::string::npos || n.find("shape") != std::string::npos)
+    *target = Target::kSection;
+  else if (n.find("angle") != std::string::npos) *target = Target::kAngle;
+  else return false;
+  return true;
+}
+
 Target TargetOf(const bpm::doe::Factor& f, const std::string& file) {
-  const std::string n = bpm::Lowercase(f.name);
-  if (n.find("speed") != std::string::npos) return Target::kSpeed;
-  if (n.find("section") != std::string::npos || n.find("shape") != std::string::npos)
-    return Target::kSection;
-  if (n.find("angle") != std::string::npos) return Target::kAngle;
+  Target t{};
+  if (MatchTarget(f.name, &t)) return t;
   bpm::ThrowInput(file + ": column " + f.name + "_coded: unknown factor '" + f.name +
                   "': doe run maps a name containing 'speed' to the wheel speed (r/min), "
                   "'section' or 'shape' to the groove section, 'angle' to the rise angle (deg)");
+}
+
+// The long name and unit of a plan column `doe run` understands, for the plots of `doe analyze`
+// (a plan carries names only). A factor of another name stays as it is.
+void DescribeDischargeFactor(bpm::doe::Factor* f) {
+  Target t{};
+  if (!f->description.empty() || !f->unit.empty() || !MatchTarget(f->name, &t)) return;
+  switch (t) {
+    case Target::kSpeed: f->description = "wheel speed", f->unit = "r/min"; break;
+    case Target::kSection: f->description = "groove section"; break;
+    case Target::kAngle: f->description = "rise angle", f->unit = "deg"; break;
+  }
 }
 
 // A plan label (or a Table 3 name such as "circular arc") as a groove section.
@@ -290,6 +311,7 @@ void RunAnalyzeCommand(const AnalyzeArgs& a) {
   o.responses = a.responses;
   o.factors = a.factors;
   o.coding_file = a.coding;
+  o.describe_factor = DescribeDischargeFactor;
   for (const auto& g : a.goals) o.goals.push_back(bpm::doe::ParseGoal(g));
   o.reduce = a.reduce;
   o.alpha = a.alpha;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "doe/table.h"
@@ -65,6 +66,34 @@ TEST(DoeCli, AnalyzeWritesTablesOptimumAndPlots) {
           << r << pair;
     }
   }
+}
+
+// A results table in doe run's layout (NAME_coded beside NAME, no coding table): the plots name
+// the discharge factors with their units instead of the bare column names.
+TEST(DoeCli, AnalyzePlotsNameDoeRunFactorsWithUnits) {
+  const fs::path dir = Dir("analyze_units");
+  const auto t4 = bpm::doe::ReadCsv(kData + "table4_box_behnken.csv");
+  const char* kSection[] = {"arc", "scoop", "trapezoid"};
+  std::ofstream csv(dir / "results.csv");
+  csv << "speed_coded,speed,section_coded,section,angle_coded,angle,Y1\n";
+  for (std::size_t r = 0; r < t4.rows.size(); ++r) {
+    const double a = t4.Number(r, t4.ColumnIndex("X1")), b = t4.Number(r, t4.ColumnIndex("X2")),
+                 c = t4.Number(r, t4.ColumnIndex("X3"));
+    csv << a << ',' << 20 + 5 * a << ',' << b << ',' << kSection[static_cast<int>(b + 1)] << ','
+        << c << ',' << 65 + 5 * c << ',' << t4.rows[r][t4.ColumnIndex("Y1")] << '\n';
+  }
+  csv.close();
+  std::string out;
+  ASSERT_EQ(RunBpmcal("doe analyze " + (dir / "results.csv").string() +
+                          " --responses Y1 --out " + (dir / "out").string(),
+                      dir, &out),
+            0)
+      << out;
+  std::ifstream in(dir / "out" / "contour_Y1_speed_angle.svg");
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find(">wheel speed (r/min)</text>"), std::string::npos) << svg.substr(0, 2000);
+  EXPECT_NE(svg.find(">rise angle (\u00b0)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">trapezoid</text>"), std::string::npos);  // a panel per section level
 }
 
 TEST(DoeCli, ReducedModelIsReported) {
