@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "bond_model/io/bond_table.h"
+#include "calibration/fit/fit_plot.h"
 #include "paper/defaults.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
-#include "util/svg_plot.h"
 #include "util/toml_reader.h"
 #include "util/version.h"
 
@@ -119,22 +119,7 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
                     "\nSI units. Read by `bpmcal compress --bonds` and `bpmcal discharge --bonds`.",
                 meta.str());
 
-  plot::Figure fit("Calibration: measured vs fitted", "Time (s)", "Force (N)");
-  plot::Figure res("Residuals", "Time (s)", "Simulated - measured (N)");
-  for (std::size_t c = 0; c < s.measured.size(); ++c) {
-    fit.AddSeries({s.measured[c].name + " (measured)", s.measured[c].time_s, s.measured[c].force_N,
-                   plot::Style::kMarkers, "", false});
-    if (c < s.simulated.size()) {
-      fit.AddLine(s.measured[c].name + " (fitted)", s.simulated[c].time_s, s.simulated[c].force_N);
-      std::vector<double> r;
-      for (std::size_t k = 0; k < s.simulated[c].force_N.size(); ++k)
-        r.push_back(s.simulated[c].force_N[k] - s.measured[c].force_N[k]);
-      res.AddMarkers(s.measured[c].name, s.simulated[c].time_s, r);
-    }
-  }
-  res.AddHLine(0.0);
-  res.SetSize(720, 220);
-  plot::MultiPanel({fit, res}).Save(d / "fit.svg");
+  WriteTextAtomically(d / "fit.svg", FitSvg(o, s));
 }
 
 std::string ValidateAgainstTable1(const std::string& path) {
