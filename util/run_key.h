@@ -24,6 +24,9 @@ class RunKey {
   RunKey& AddFile(const std::string& name, const std::filesystem::path& path);
   // "<command>:<SHA-256 of the fields' JSON, keys sorted>". Doubles are written to round-trip.
   std::string Digest() const;
+  // The fields by name (the text the digest hashes), kept beside it so that a refused resume can
+  // say which input differs.
+  const nlohmann::json& fields() const { return fields_; }
 
  private:
   std::string command_;

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "bond_model/io/hdf5_file.h"
@@ -249,11 +250,43 @@ std::filesystem::path CheckpointFolder::Latest() const {
   return p;
 }
 
-void CheckRunKey(const CheckpointData& data, const std::string& key) {
+namespace {
+
+// "speed_rpm (checkpoint 21, this run 25); wheel (...)" for the top-level fields that differ.
+std::string DifferingFields(const std::string& saved_text, const std::string& ours_text) {
+  const nlohmann::json saved = nlohmann::json::parse(saved_text, nullptr, false);
+  const nlohmann::json ours = nlohmann::json::parse(ours_text, nullptr, false);
+  if (!saved.is_object() || !ours.is_object()) return "";
+  auto shown = [](const nlohmann::json& j, const std::string& name) {
+    if (!j.contains(name)) return std::string("absent");
+    std::string t = j[name].dump();
+    return t.size() > 80 ? t.substr(0, 77) + "..." : t;
+  };
+  std::string out;
+  nlohmann::json names = saved;
+  names.update(ours);
+  for (const auto& [name, value] : names.items()) {
+    if (saved.contains(name) && ours.contains(name) && saved[name] == ours[name]) continue;
+    out += (out.empty() ? "" : "; ") + name + " (checkpoint " + shown(saved, name) +
+           ", this run " + shown(ours, name) + ")";
+  }
+  return out;
+}
+
+}  // namespace
+
+void CheckRunKey(const CheckpointData& data, const std::string& key, const std::string& fields) {
   const std::string& saved = data.String("run.key");
-  if (saved != key)
-    ThrowInput(data.source() + ": made by a different run (inputs or options differ); "
-               "checkpoint: " + saved + "; this run: " + key);
+  if (saved == key) return;
+  std::string what = "inputs or options differ";
+  if (!fields.empty() && data.Has("run.key_fields")) {
+    const std::string d = DifferingFields(data.String("run.key_fields"), fields);
+    if (!d.empty()) what = "it differs in " + d;
+  } else if (!fields.empty()) {
+    what += "; the checkpoint is older than the list of its inputs, so which one is not known";
+  }
+  ThrowInput(data.source() + ": made by a different run (" + what + "); checkpoint: " + saved +
+             "; this run: " + key);
 }
 
 void CopyFileOrThrow(const std::filesystem::path& from, const std::filesystem::path& to) {

@@ -90,8 +90,10 @@ struct CheckpointOptions {
 };
 
 // Checks that the checkpoint was made by the same run: `key` is a fingerprint of the inputs that
-// determine the numbers (input file hashes, options). Throws kInput naming both when they differ.
-void CheckRunKey(const CheckpointData& data, const std::string& key);
+// determine the numbers (input file hashes, options). Throws kInput naming both when they differ,
+// and, when `fields` (the key's fields as JSON text, RunKey::fields) is given and the checkpoint
+// stored its own ("run.key_fields"), the names of the fields that differ and both values.
+void CheckRunKey(const CheckpointData& data, const std::string& key, const std::string& fields = "");
 
 // Copies `from` to `to` (overwriting); throws kIo naming both on failure.
 void CopyFileOrThrow(const std::filesystem::path& from, const std::filesystem::path& to);

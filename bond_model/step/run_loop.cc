@@ -40,7 +40,7 @@ bool RunLoop::Start() {
   }
   const std::filesystem::path from = CheckpointFolder(ck.resume_dir).Latest();
   const CheckpointData c = CheckpointData::Read(from / "state.h5");
-  CheckRunKey(c, options_.run_key);
+  CheckRunKey(c, options_.run_key, options_.run_key_fields);
   sim_->RestoreCheckpoint(c);
   if (hooks_.restore) hooks_.restore(c, from);
   resumed_step_ = sim_->step_count();
@@ -50,6 +50,7 @@ bool RunLoop::Start() {
 void RunLoop::SaveCheckpoint() {
   CheckpointData c;
   c.PutString("run.key", options_.run_key);
+  if (!options_.run_key_fields.empty()) c.PutString("run.key_fields", options_.run_key_fields);
   sim_->SaveCheckpoint(&c);
   const std::filesystem::path dir = folder_.Begin(sim_->step_count());
   if (hooks_.save) hooks_.save(&c, dir);

@@ -27,6 +27,9 @@ struct RunLoopOptions {
   CheckpointOptions checkpoint;  // every N steps into dir; resume from resume_dir
   long long total_steps = -1;  // the step count at which the run ends; < 0: after_step decides
   double progress_every_s = 1.0;  // wall seconds between progress reports
+  // The run key's fields (RunKey::fields().dump()), stored beside it: a refused resume names the
+  // inputs that differ. Empty: only the digest is kept.
+  std::string run_key_fields = "";
   // Adapt the team size to the machine's load (thread_governor.h), from the engine's thread
   // count down; BPMCAL_ADAPTIVE_THREADS=0 in the environment keeps the count fixed.
   bool adapt_threads = true;

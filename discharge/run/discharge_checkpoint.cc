@@ -28,7 +28,9 @@ nlohmann::json DischargerKey(const DischargerOptions& d, const BrushCompliance& 
 
 }  // namespace
 
-std::string DischargeRunKey(const DischargeOptions& o) {
+std::string DischargeRunKey(const DischargeOptions& o) { return DischargeRunKeyFields(o).Digest(); }
+
+RunKey DischargeRunKeyFields(const DischargeOptions& o) {
   const WheelOptions& w = o.wheel;
   return RunKey("discharge")
       .AddFile("block", o.block_file)
@@ -54,8 +56,7 @@ std::string DischargeRunKey(const DischargeOptions& o) {
                      w.right_handed, w.bore_diameter, w.segments_around, w.slices})
       .Add("discharger", DischargerKey(o.discharger, o.brush))
       // the mesh-contact rule: a smooth faceted surface is one contact (bond_model/geometry/wall.h)
-      .Add("mesh_smooth_angle", Wall{}.smooth_angle)
-      .Digest();
+      .Add("mesh_smooth_angle", Wall{}.smooth_angle);
 }
 
 void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loop,

@@ -9,6 +9,7 @@
 
 #include "bond_model/io/checkpoint.h"
 #include "discharge/run/discharge_run.h"
+#include "util/run_key.h"
 
 namespace bpm {
 
@@ -23,6 +24,8 @@ struct DischargeLoopState {
 // SHA-256 over the block file, the bond law and every option that changes the numbers (not the
 // thread count, the out folder or the command line).
 std::string DischargeRunKey(const DischargeOptions& options);
+// The same key before hashing: its fields by name.
+RunKey DischargeRunKeyFields(const DischargeOptions& options);
 
 void SaveDischargeState(const DischargeSummary& s, const DischargeLoopState& loop,
                         CheckpointData* c);

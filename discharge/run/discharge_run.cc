@@ -18,6 +18,7 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/manifest.h"
+#include "util/plot_export.h"
 
 namespace bpm {
 namespace {
@@ -157,8 +158,8 @@ void WriteOutputs(const DischargeOptions& o, const DischargeSummary& s,
   WriteTextAtomically(dir / kBrokenBondsCsv, log);
   WriteTextAtomically(dir / "zone_masses.csv", zones.str());
   WriteTextAtomically(dir / "landings.csv", land.str());
-  MassFlowFigure(s).Save(dir / "mass_flow.svg");
-  ZoneMassFigure(s, o.zones).Save(dir / "zone_masses.svg");
+  plot::SavePlotFiles(MassFlowFigure(s).ToSvg(), dir / "mass_flow.svg");  // and .png, .pdf
+  plot::SavePlotFiles(ZoneMassFigure(s, o.zones).ToSvg(), dir / "zone_masses.svg");
 }
 
 // {"kick": [thread 0, thread 1, ...], "forces": [...], "gather": [...]}
@@ -557,8 +558,13 @@ DischargeSummary RunDischarge(const DischargeOptions& o,
                 static_cast<int>(s.landings.size()), static_cast<int>(sim.breakage_log().size())});
     };
   }
-  const std::string run_key = ck.enabled() || ck.resuming() ? DischargeRunKey(o) : "";
-  RunLoop run(&sim, {run_key, ck, total_steps}, std::move(hooks));
+  RunLoopOptions lo{"", ck, total_steps};
+  if (ck.enabled() || ck.resuming()) {
+    const RunKey key = DischargeRunKeyFields(o);
+    lo.run_key = key.Digest();
+    lo.run_key_fields = key.fields().dump();
+  }
+  RunLoop run(&sim, lo, std::move(hooks));
   const bool resumed = run.Start();
   if (!resumed) sc.feed.Create(sim, &loop.state);
   watching = WatchGround(o, sc, sim);

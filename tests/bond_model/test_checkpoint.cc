@@ -9,6 +9,7 @@
 #include "bond_model/io/checkpoint.h"
 #include "bond_model/step/simulation.h"
 #include "util/error.h"
+#include "util/run_key.h"
 
 namespace bpm {
 namespace {
@@ -121,6 +122,45 @@ TEST(SimulationCheckpoint, CheckpointOfAnotherSceneIsRefused) {
     EXPECT_EQ(e.category(), ErrorCategory::kInput);
     EXPECT_NE(std::string(e.what()).find("number of particles"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace bpm
+
+namespace bpm {
+namespace {
+
+std::string RefusalOf(const CheckpointData& c, const RunKey& ours) {
+  try {
+    CheckRunKey(c, ours.Digest(), ours.fields().dump());
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kInput);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunKeyCheck, ARefusedResumeNamesTheInputsThatDifferWithBothValues) {
+  const RunKey made = RunKey("discharge").Add("speed_rpm", 21).Add("dt", 2e-6).Add("seed", 1);
+  CheckpointData c;
+  c.PutString("run.key", made.Digest());
+  c.PutString("run.key_fields", made.fields().dump());
+  EXPECT_EQ(RefusalOf(c, made), "");  // the same run resumes
+  const RunKey now =
+      RunKey("discharge").Add("speed_rpm", 25).Add("dt", 2e-6).Add("seed", 1).Add("brush", 8);
+  const std::string msg = RefusalOf(c, now);
+  EXPECT_NE(msg.find("it differs in brush (checkpoint absent, this run 8); "
+                     "speed_rpm (checkpoint 21, this run 25)"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(msg.find("dt ("), std::string::npos) << msg;  // equal fields are not listed
+}
+
+TEST(RunKeyCheck, ACheckpointWithoutItsFieldsIsRefusedSayingWhichIsNotKnown) {
+  CheckpointData c;
+  c.PutString("run.key", RunKey("discharge").Add("speed_rpm", 21).Digest());
+  const std::string msg = RefusalOf(c, RunKey("discharge").Add("speed_rpm", 25));
+  EXPECT_NE(msg.find("older than the list of its inputs"), std::string::npos) << msg;
 }
 
 }  // namespace
