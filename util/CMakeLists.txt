@@ -10,3 +10,15 @@ target_include_directories(bpm_util PUBLIC
 target_link_libraries(bpm_util PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus)
 bpmcal_target_defaults(bpm_util)
+# PNG and PDF beside the SVG plots (plot_export.h): librsvg renders the SVG through cairo, so all
+# three come from one drawing. Optional: without librsvg2-dev/libcairo2-dev only SVG is written.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(BPM_RSVG QUIET IMPORTED_TARGET GLOBAL librsvg-2.0>=2.52 cairo-pdf cairo-png)
+endif()
+if(BPM_RSVG_FOUND)
+  target_link_libraries(bpm_util PRIVATE PkgConfig::BPM_RSVG)
+  target_compile_definitions(bpm_util PRIVATE BPMCAL_HAVE_RSVG=1)
+else()
+  message(STATUS "librsvg/cairo not found: plots are written as SVG only (scripts/setup installs them)")
+endif()

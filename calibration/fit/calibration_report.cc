@@ -11,6 +11,7 @@
 #include "paper/defaults.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/plot_export.h"
 #include "util/toml_reader.h"
 #include "util/version.h"
 
@@ -119,7 +120,7 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
                     "\nSI units. Read by `bpmcal compress --bonds` and `bpmcal discharge --bonds`.",
                 meta.str());
 
-  WriteTextAtomically(d / "fit.svg", FitSvg(o, s));
+  plot::SavePlotFiles(FitSvg(o, s), d / "fit.svg");  // and fit.png, fit.pdf
 }
 
 std::string ValidateAgainstTable1(const std::string& path) {

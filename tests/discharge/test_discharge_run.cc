@@ -12,6 +12,7 @@
 #include "discharge/run/discharge_checkpoint.h"
 #include "discharge/run/discharge_run.h"
 #include "util/error.h"
+#include "util/plot_export.h"
 
 namespace bpm {
 namespace {
@@ -132,12 +133,17 @@ TEST(DischargeRun, WritesTheRunFolder) {
   DischargeOptions o = Small(2, 0.02);
   o.output_interval = 0.01;
   o.out_dir = std::filesystem::path(BPMCAL_TEST_TMP) / "discharge_run_folder";
+  std::filesystem::remove_all(o.out_dir);  // an earlier run's files would pass for this one's
   RunDischarge(o);
   for (const char* f : {"metrics.json", "mass_flow.csv", "mass_flow.svg", "broken_bonds.csv",
                         "breakage_over_time.csv", "zone_masses.csv", "zone_masses.svg", "run.h5",
                         "run.xdmf", "manifest.json"}) {
     EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
   }
+  // The plots as PNG and PDF too, from the same drawing (util/plot_export.h).
+  if (plot::ImageExportAvailable())
+    for (const char* f : {"mass_flow.png", "mass_flow.pdf", "zone_masses.png", "zone_masses.pdf"})
+      EXPECT_TRUE(std::filesystem::exists(o.out_dir / f)) << f;
 }
 
 // Every broken bond is located: metrics.json counts them per region (summing to the bonds
