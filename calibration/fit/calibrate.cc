@@ -606,8 +606,9 @@ std::vector<TestInformation> CurveInformation(const CurveObjective& obj, const U
 std::vector<TestInformation> StagedInformation(const CalibrationOptions& o,
                                                const StagedFitResult& st) {
   const int n = static_cast<int>(o.fit.size());
-  const int tests = static_cast<int>(st.tests.empty() ? st.elastic.information.size() - 1
-                                                      : st.tests.size());
+  // The tests: the strength stage's equations, or the elastic stage's entries less "all tests".
+  const int elastic_tests = std::max(0, static_cast<int>(st.elastic.information.size()) - 1);
+  const int tests = st.tests.empty() ? elastic_tests : static_cast<int>(st.tests.size());
   if (tests <= 0) return {};
   auto index_in = [&](BondParam p) {
     return static_cast<int>(std::find(o.fit.begin(), o.fit.end(), p) - o.fit.begin());
@@ -615,7 +616,7 @@ std::vector<TestInformation> StagedInformation(const CalibrationOptions& o,
   std::vector<std::string> labels;
   std::vector<Eigen::MatrixXd> fisher(tests, Eigen::MatrixXd::Zero(n, n));
   for (int t = 0; t < tests; ++t) {
-    if (t + 1 < static_cast<int>(st.elastic.information.size())) {
+    if (t < elastic_tests) {
       const Eigen::MatrixXd& fe = st.elastic.information[t].fisher;
       labels.push_back(st.elastic.information[t].test);
       for (std::size_t a = 0; a < st.stage1.size(); ++a)
