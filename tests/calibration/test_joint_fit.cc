@@ -119,8 +119,9 @@ TEST(JointObjective, EveryCurveWeighsTheSameWhateverItsPeakAndLength) {
 // Uniaxial and punch curves made at Table 1 (noise-free, shorter than the shipped ones), S_n
 // held at Table 1: from
 // sigma_c x 0.5 and tau_c x 2 the staged fit gives each strength its own factor and both come
-// back within 5 %, determined; with the uniaxial curve alone the same fit reports neither as
-// determined (one first fracture, two strengths).
+// back within 5 %, determined; the information by test says that neither test alone determines
+// tau_c (one first fracture, two strengths). That the uniaxial curve alone then reports tau_c as
+// not determined: BlindRecovery.* (test_blind_recovery.cc).
 TEST(JointStagedFit, APunchTellsTheStrengthsApartThatUniaxialCompressionCannot) {
   const BondParameters t1 = paper::Table1Bonds();
   CalibrationOptions o;
@@ -144,9 +145,6 @@ TEST(JointStagedFit, APunchTellsTheStrengthsApartThatUniaxialCompressionCannot) 
   EXPECT_FALSE(joint.information[0].determined[1]) << joint.FullReport();
   EXPECT_TRUE(joint.information[2].determined[0] && joint.information[2].determined[1])
       << joint.FullReport();
-
-  const CalibrationSummary alone = Calibrate(o, std::vector<TestCurve>{{uni, TextureTest{}}}, ShippedBlock());
-  for (const auto& p : alone.parameters) EXPECT_FALSE(p.determined) << alone.FullReport();
 }
 
 TEST(TestInformation, AParameterNoRowSeesIsNotDeterminedAndAddingARowThatSeesItDeterminesIt) {
