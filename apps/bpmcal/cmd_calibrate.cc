@@ -13,6 +13,7 @@
 #include "calibration/instrument/instrument_reader.h"
 #include "command.h"
 #include "config_file.h"
+#include "fixture_args.h"
 #include "mpi_session.h"
 #include "paper/defaults.h"
 #include "progress.h"
@@ -65,16 +66,7 @@ std::vector<bpm::DataArgument> DataArguments(const CalibrateArgs& a, const CLI::
     if (!applies)
       bpm::ThrowInput(std::string(option) + " applies to " + test + " data only (give it as --data " +
                       test + ":FILE)");
-    char m[200];
-    if (!(mm > 0.0)) {
-      std::snprintf(m, sizeof m, "%s: must be > 0 mm, got %g", option, mm);
-      bpm::ThrowInput(m);
-    }
-    if (mm < 0.1) {
-      std::snprintf(m, sizeof m, "%s %g mm is less than 5 %% of a granule; the option is in mm: "
-                    "metres typed as mm?", option, mm);
-      bpm::ThrowInput(m);
-    }
+    bpmcal::CheckFixtureSizeMm(option, mm);
   };
   size("--probe-diameter", a.probe_diameter_mm, has_punch, "punch");
   size("--span", a.span_mm, has_bend, "bend");

@@ -15,6 +15,7 @@
 #include "checkpoint_args.h"
 #include "command.h"
 #include "config_file.h"
+#include "fixture_args.h"
 #include "paper/defaults.h"
 #include "progress.h"
 #include "util/atomic_file.h"
@@ -48,16 +49,7 @@ bpm::TextureTest TestFromArgs(const CompressArgs& a, const CLI::App* sub) {
     if (!applies)
       bpm::ThrowInput(std::string(option) + " applies to --test " + test + " only (this is --test " +
                       a.test + ")");
-    char m[200];
-    if (!(mm > 0.0)) {
-      std::snprintf(m, sizeof m, "%s: must be > 0 mm, got %g", option, mm);
-      bpm::ThrowInput(m);
-    }
-    if (mm < 0.1) {
-      std::snprintf(m, sizeof m, "%s %g mm is less than 5 %% of a granule; the option is in mm: "
-                    "metres typed as mm?", option, mm);
-      bpm::ThrowInput(m);
-    }
+    bpmcal::CheckFixtureSizeMm(option, mm);
   };
   size("--probe-diameter", a.probe_diameter_mm, t.kind == bpm::TextureTestKind::kPunch, "punch");
   size("--span", a.span_mm, t.kind == bpm::TextureTestKind::kBend, "bend");
