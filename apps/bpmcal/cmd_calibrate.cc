@@ -10,6 +10,7 @@
 #include "calibration/fit/calibrate.h"
 #include "calibration/fit/calibration_config.h"
 #include "calibration/fit/calibration_report.h"
+#include "calibration/fit/validate.h"
 #include "calibration/instrument/instrument_reader.h"
 #include "command.h"
 #include "config_file.h"
@@ -25,7 +26,7 @@ namespace {
 
 struct CalibrateArgs {
   std::vector<std::string> data;
-  std::string config, block, out, start_bonds, fit = "all", start_scale, force_unit;
+  std::string config, block, out, start_bonds, fit = "auto", start_scale, force_unit;
   int global = -1, max_iterations = 0, threads = 0;
   double speed_factor = 0.0;
   double probe_diameter_mm = 4.0, span_mm = 12.0;  // the punch's and the bend's fixtures
@@ -119,7 +120,9 @@ void AddCalibrateCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--start-scale", a->start_scale, "Multiply start values, e.g. sn=2,rb=0.5");
   sub->add_option("--fit", a->fit,
-                  "Parameters to fit: all, or a comma list of sn (normal stiffness), st (shear "
+                  "Parameters to fit: auto (the ones the data determine: sn,sigma for uniaxial "
+                  "curves, plus tau with punch data, plus st with bend data; the others stay "
+                  "fixed at the start), all, or a comma list of sn (normal stiffness), st (shear "
                   "stiffness), sigma (critical normal stress), tau (critical shear stress), rb "
                   "(bond disk radius)")
       ->capture_default_str();
@@ -147,11 +150,20 @@ void AddCalibrateCommand(CLI::App& app) {
     o.start = a->start_bonds.empty() ? bpm::paper::Table1Bonds() : bpm::ReadBondFile(a->start_bonds);
     o.compression.method = bpm::CompressionMethod::kAccelerated;
     o.compression.speed_factor = bpm::kDefaultSpeedFactor;
+    o.fit.clear();  // a [calibration] fit array sets it; else --fit (default auto) below
     if (!a->config.empty()) {
       o.compression = bpm::ReadCompressionConfig(a->config, bpmcal::ConfigKeysOf(sub));
       bpm::ReadCalibrationConfig(a->config, &o);
     }
-    if (a->fit != "all" || a->config.empty()) o.fit = ParseFitList(a->fit);
+    if (a->fit != "auto" || o.fit.empty()) {
+      if (a->fit == "auto") {
+        std::vector<bpm::TextureTestKind> kinds;
+        for (const auto& d : data) kinds.push_back(d.kind);
+        o.fit = bpm::DefaultFit(kinds);
+      } else {
+        o.fit = ParseFitList(a->fit);
+      }
+    }
     ApplyStartScale(a->start_scale, &o.start);
     if (a->global >= 0) o.global_samples = a->global;
     if (a->max_iterations > 0) o.max_iterations = a->max_iterations;
@@ -207,9 +219,15 @@ void AddCalibrateCommand(CLI::App& app) {
                 << " granules, fitting " << o.fit.size() << " parameter(s)"
                 << (mpi.parallel() ? " on " + std::to_string(mpi.size()) + " MPI ranks" : "")
                 << "\n";
+    // Progress with the time left (the fit reports the share done; the estimate is rough: a
+    // Levenberg-Marquardt stage is counted at its iteration limit).
+    bpmcal::Progress meter("calibrate");
+    std::string last_line = "starting";
+    if (lead) o.fraction_done = [&meter, &last_line](double f) { meter.Update(f, last_line); };
     bpm::CalibrationSummary s;
     try {
-      s = bpm::Calibrate(o, curves, block, [lead](const std::string& line) {
+      s = bpm::Calibrate(o, curves, block, [lead, &last_line](const std::string& line) {
+        last_line = line.substr(0, 60);
         if (lead && !std::getenv("BPMCAL_QUIET")) std::cerr << "calibrate: " << line << "\n";
       });
     } catch (const bpm::Error& e) {
@@ -218,15 +236,24 @@ void AddCalibrateCommand(CLI::App& app) {
       mpi.Abort(e.exit_code());
     }
     if (!lead) return;
+    meter.Done();
     bpm::WriteCalibrationOutputs(a->out, o, s, a->data, curve_files);
-    std::cout << s.FullReport() << "calibrate: results in " << a->out << "\n";
+    std::cout << s.FullReport() << "calibrate: results in " << a->out << "\n"
+              << s.Verdict() << "\n";
+    // A fit that determined nothing is a failure (exit 1), not a result to use: the outputs
+    // stay for inspection, and the notes above say what to change.
+    if (s.DeterminedCount() == 0)
+      throw bpm::Error(bpm::ErrorCategory::kSimulation,
+                       "calibrate: the fit determined no parameter (" + a->out +
+                           " holds the outputs for inspection; do not use its calibrated.toml): " +
+                           s.Verdict().substr(std::string("verdict: ").size()));
   });
 
   auto path = std::make_shared<std::string>();
   auto* val = app.add_subcommand("validate", "Print calibrated bond parameters beside the paper's "
                                              "Table 1 (calibrated.toml or report.json)");
   val->add_option("FILE", *path, "calibrated.toml or report.json")->required();
-  val->callback([path] { std::cout << bpm::ValidateAgainstTable1(*path); });
+  val->callback([path] { std::cout << bpm::ValidateCalibration(*path); });
 }
 
 BPMCAL_REGISTER_COMMAND(40, AddCalibrateCommand);

@@ -22,6 +22,60 @@ const char* ToString(CalibrationStrategy s) {
   return s == CalibrationStrategy::kStaged ? "staged" : "curve";
 }
 
+std::vector<BondParam> DefaultFit(const std::vector<TextureTestKind>& tests) {
+  auto has = [&](TextureTestKind k) { return std::find(tests.begin(), tests.end(), k) != tests.end(); };
+  std::vector<BondParam> fit{BondParam::kNormalStiffness};
+  if (has(TextureTestKind::kBend)) fit.push_back(BondParam::kShearStiffness);
+  fit.push_back(BondParam::kCriticalNormal);
+  if (has(TextureTestKind::kPunch)) fit.push_back(BondParam::kCriticalShear);
+  return fit;
+}
+
+namespace {
+
+// A symbol for reports: "S_n", "S_t", "sigma_c", "tau_c", "R_B".
+const char* Symbol(BondParam p) {
+  switch (p) {
+    case BondParam::kNormalStiffness: return "S_n";
+    case BondParam::kShearStiffness: return "S_t";
+    case BondParam::kCriticalNormal: return "sigma_c";
+    case BondParam::kCriticalShear: return "tau_c";
+    default: return "R_B";
+  }
+}
+
+// What to change when a simulation of the fit blew up or was refused for its time step: the
+// engine's message names the particle and the time; a user of calibrate needs the setting.
+std::string SettingToChange(const CalibrationOptions& o, const std::string& failure) {
+  const bool time_step = failure.find("time step") != std::string::npos ||
+                         failure.find("blew up") != std::string::npos;
+  if (!time_step) return "";
+  // The engine's message gives the recommended step of the simulated scene; dt in [compression]
+  // is before the accelerated method's density scaling (dt x sqrt(density_scale)).
+  const double scale = o.compression.method == CompressionMethod::kAccelerated
+                           ? std::sqrt(o.compression.density_scale)
+                           : 1.0;
+  double recommended = 0.0;
+  const auto at = failure.find("recommended <= ");
+  if (at != std::string::npos) {
+    try {
+      recommended = std::stod(failure.substr(at + 15));
+    } catch (...) {
+    }
+  }
+  std::ostringstream s;
+  s.precision(2);
+  s << ". To change: lower dt in the [compression] table of the --config file (now "
+    << o.compression.dt << " s";
+  if (recommended > 0.0) s << "; dt = " << 0.9 * recommended / scale << " would pass";
+  s << "), or start the stiffest parameters lower (--start-scale, e.g. rb=0.8 or sn=0.5: a larger "
+       "bond radius or normal stiffness makes the bonds stiffer than the time step allows), or "
+       "narrow their bounds";
+  return s.str();
+}
+
+}  // namespace
+
 bool CalibrationOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
     if (error) *error = m;
@@ -112,11 +166,24 @@ class DemCost : public ceres::CostFunction {
   double h_;
 };
 
+// The share of the fit done, for the time-left estimate: a stage of the fit runs from `base`
+// to `base + span` of the whole, and within a Levenberg-Marquardt stage iteration k of at most
+// max_iterations is k / max_iterations of it (an upper bound: LM usually stops earlier).
+struct FractionSpan {
+  double base = 0.0, span = 1.0;
+};
+void ReportFraction(const CalibrationOptions& o, double fraction) {
+  if (o.fraction_done) o.fraction_done(std::clamp(fraction, 0.0, 1.0));
+}
+
 class ProgressCallback : public ceres::IterationCallback {
  public:
-  ProgressCallback(const CalibrationProgress& p, const CurveObjective& o, int start)
-      : progress_(p), obj_(o), start_(start) {}
+  ProgressCallback(const CalibrationProgress& p, const CurveObjective& o, int start,
+                   const CalibrationOptions& opt, FractionSpan span)
+      : progress_(p), obj_(o), start_(start), opt_(opt), span_(span) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    ReportFraction(opt_, span_.base + span_.span * std::min(1.0, double(s.iteration + 1) /
+                                                                     opt_.max_iterations));
     if (progress_) {
       std::ostringstream line;
       line.precision(4);
@@ -132,6 +199,8 @@ class ProgressCallback : public ceres::IterationCallback {
   const CalibrationProgress& progress_;
   const CurveObjective& obj_;
   int start_;
+  const CalibrationOptions& opt_;
+  FractionSpan span_;
 };
 
 double Cost(const Eigen::VectorXd& r) { return 0.5 * r.squaredNorm(); }
@@ -364,9 +433,11 @@ std::vector<Eigen::VectorXd> GlobalStage(const CalibrationOptions& o, const Thet
   const int n = static_cast<int>(o.fit.size());
   std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
   Eigen::VectorXd r0;
-  if (!obj.Residuals(starts[0], &r0) && o.global_samples == 0)
-    ThrowSimulation("calibration: the simulation at the start point failed: " +
-                    (obj.failure_notes().empty() ? std::string("?") : obj.failure_notes().back()));
+  if (!obj.Residuals(starts[0], &r0) && o.global_samples == 0) {
+    const std::string why = obj.failure_notes().empty() ? std::string("?") : obj.failure_notes().back();
+    ThrowSimulation("calibration: the simulation at the start point failed: " + why +
+                    SettingToChange(o, why));
+  }
   s->initial_cost = r0.size() ? Cost(r0) : 0.0;
   if (o.global_samples == 0) return starts;
   auto pts = LatinHypercube(o.global_samples, box.lo, box.hi, o.seed);
@@ -396,8 +467,10 @@ struct BestPoint {
 // be the staged fit's, given as `best`).
 void LocalFits(const CalibrationOptions& o, const ThetaBox& box, CurveObjective& obj,
                const std::vector<Eigen::VectorXd>& starts, bool is_staged,
-               const CalibrationProgress& progress, BestPoint* best, CalibrationSummary* s) {
+               const CalibrationProgress& progress, FractionSpan span, BestPoint* best,
+               CalibrationSummary* s) {
   const int n = static_cast<int>(o.fit.size());
+  const double each = span.span / std::max<std::size_t>(1, starts.size());
   for (std::size_t k = 0; k < starts.size(); ++k) {
     Eigen::VectorXd theta = starts[k];
     ceres::Problem problem;
@@ -417,7 +490,7 @@ void LocalFits(const CalibrationOptions& o, const ThetaBox& box, CurveObjective&
     // finite-difference Jacobian (n + 1 simulations); projecting the step onto the bounds is
     // enough here and keeps a rejected step at one simulation.
     so.max_num_line_search_step_size_iterations = 0;
-    ProgressCallback cb(progress, obj, static_cast<int>(k));
+    ProgressCallback cb(progress, obj, static_cast<int>(k), o, {span.base + each * k, each});
     so.callbacks.push_back(&cb);
     ceres::Solver::Summary sum;
     ceres::Solve(so, &problem, &sum);
@@ -657,6 +730,9 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Test
   CalibrationSummary s;
   s.measured = obj.measured();
   for (const TestCurve& tc : measured) s.tests.push_back(tc.test);
+  for (BondParam p : kAllBondParams)
+    if (std::find(o.fit.begin(), o.fit.end(), p) == o.fit.end()) s.fixed.push_back(p);
+  ReportFraction(o, 0.0);
 
   // Staged fit: its result is the start of an optional whole-curve polish.
   s.strategy = o.strategy;
@@ -671,17 +747,26 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Test
     for (const auto& note : staged.notes) s.notes.push_back(note);
   }
   std::vector<Eigen::VectorXd> starts = GlobalStage(o, box, obj, progress, &s);
+  // Shares of the whole for the time left: the staged fit reports up to 0.8 itself.
+  const FractionSpan local = is_staged ? FractionSpan{0.8, 0.1}
+                             : o.global_samples > 0 ? FractionSpan{0.15, 0.75}
+                                                    : FractionSpan{0.0, 0.9};
+  if (!is_staged && o.global_samples > 0) ReportFraction(o, 0.15);
   BestPoint best;
   if (is_staged) {
     best.theta = staged_theta;
     Eigen::VectorXd rb;
-    if (!obj.Residuals(best.theta, &rb))
-      ThrowSimulation("calibration: the simulation at the staged fit's result failed");
+    if (!obj.Residuals(best.theta, &rb)) {
+      const std::string why = obj.failure_notes().empty() ? "?" : obj.failure_notes().back();
+      ThrowSimulation("calibration: the simulation at the staged fit's result failed: " + why +
+                      SettingToChange(o, why));
+    }
     best.cost = Cost(rb);
     best.message = "staged fit (elastic stage + peak-force root)";
     starts.assign(o.polish ? 1 : 0, staged_theta);
   }
-  LocalFits(o, box, obj, starts, is_staged, progress, &best, &s);
+  LocalFits(o, box, obj, starts, is_staged, progress, local, &best, &s);
+  ReportFraction(o, 0.9);
   s.final_cost = best.cost;
   s.termination = best.message;
   s.fitted = obj.ToParameters(best.theta);
@@ -694,15 +779,19 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Test
   s.information = is_staged ? StagedInformation(o, staged) : CurveInformation(obj, u);
   Identify(&s, u.cov);
   for (const auto& line : WhatEachTestAdds(o.fit, s.information)) s.notes.push_back(line);
+  ReportFraction(o, 0.93);
   if (o.profiles) CostProfiles(o, obj, best, progress, &s);
+  ReportFraction(o, 0.98);
   s.simulated = obj.SimulatedCurves(best.theta);
   std::vector<ForceCurve> triggered;
   for (const TestCurve& tc : measured) triggered.push_back(tc.curve);
   JudgeFit(o, triggered, &s);
   s.evaluations = obj.evaluations() + staged.evaluations;
   s.failed_evaluations = obj.failures() + staged.failed;
-  for (const auto& note : obj.failure_notes()) s.notes.push_back("failed evaluation: " + note);
+  for (const auto& note : obj.failure_notes())
+    s.notes.push_back("failed evaluation: " + note + SettingToChange(o, note));
   s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  ReportFraction(o, 1.0);
   return s;
 }
 
@@ -716,9 +805,51 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Forc
 std::string CalibrationSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(4);
-  s << "calibration: cost " << initial_cost << " -> " << final_cost << " (RMS residual "
-    << 100 * rms_relative_residual << " % of peak), " << iterations << " iterations, "
-    << evaluations << " simulations (" << failed_evaluations << " failed), " << wall_time << " s";
+  // Both costs are the whole-curve objective's; the staged fit does not minimise it, so it may
+  // end above a start that happens to lie at the data's own parameters: say which is which.
+  s << "calibration: whole-curve cost (0.5 sum r^2) " << initial_cost << " at the start, "
+    << final_cost << " at the result (RMS residual " << 100 * rms_relative_residual
+    << " % of peak)" << (strategy == CalibrationStrategy::kStaged && final_cost > initial_cost
+                             ? " [the staged fit matches the elastic slope and first fracture, "
+                               "not this cost]"
+                             : "")
+    << ", " << iterations << " iterations, " << evaluations << " simulations ("
+    << failed_evaluations << " failed), " << wall_time << " s";
+  return s.str();
+}
+
+int CalibrationSummary::DeterminedCount() const {
+  int n = 0;
+  for (const auto& p : parameters) n += p.determined ? 1 : 0;
+  return n;
+}
+
+std::string CalibrationSummary::Verdict() const {
+  auto list = [](const std::vector<BondParam>& v) {
+    std::string out;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      out += (k == 0 ? "" : k + 1 == v.size() ? " and " : ", ") + std::string(Symbol(v[k]));
+    return out;
+  };
+  std::vector<BondParam> yes, no;
+  for (const auto& p : parameters) (p.determined ? yes : no).push_back(p.param);
+  std::ostringstream s;
+  s.precision(3);
+  s << "verdict: ";
+  if (!yes.empty()) s << list(yes) << " determined";
+  if (!no.empty()) s << (yes.empty() ? "" : "; ") << list(no) << " NOT determined";
+  if (!fixed.empty()) s << "; " << list(fixed) << " fixed at the start value";
+  double worst_rms = 0.0, worst_peak = 0.0;
+  for (const CurveAdequacy& c : adequacy.curves) {
+    worst_rms = std::max(worst_rms, c.rms);
+    if (std::abs(c.peak) > std::abs(worst_peak)) worst_peak = c.peak;
+  }
+  s << "; the model " << (adequacy.adequate ? "reproduces" : "does NOT reproduce") << " the curve"
+    << (adequacy.curves.size() > 1 ? "s" : "") << " (RMS misfit " << 100 * worst_rms
+    << " % of the peak, peak " << (worst_peak >= 0 ? "+" : "") << 100 * worst_peak
+    << " %; limits " << 100 * adequacy.limits.rms << " %, " << 100 * adequacy.limits.peak
+    << " %)";
+  if (yes.empty()) s << ". NOTHING DETERMINED: see the notes for what to change";
   return s.str();
 }
 
@@ -767,6 +898,12 @@ std::string CalibrationSummary::FullReport() const {
     char line[200];
     std::snprintf(line, sizeof line, "%-28s %11.4g %11.3g %8.1f %%   %s\n", Name(p.param), p.value,
                   p.std_error, 100 * p.relative_error, p.determined ? "yes" : "NO");
+    s << line;
+  }
+  for (BondParam p : fixed) {  // not fitted: no error bar, and not "not determined" either
+    char line[200];
+    std::snprintf(line, sizeof line, "%-28s %11.4g %11s %10s   %s\n", Name(p), Get(this->fitted, p),
+                  "-", "-", "fixed (start value, not fitted)");
     s << line;
   }
   s << "model adequacy: " << adequacy.Verdict() << "\n";

@@ -62,9 +62,20 @@ struct CalibrationOptions {
   // How batches of simulations run: empty = OpenMP threads (`threads`); the CLI sets one that
   // spreads them over MPI ranks under mpirun (parallel_map.h).
   ParallelMap map;
+  // The share of the whole fit done so far (0 to 1), called as the fit moves on: after each
+  // Levenberg-Marquardt iteration, strength round and final stage. Empty: not reported. The CLI
+  // turns it into a progress line with the time left (apps/bpmcal/progress.h).
+  std::function<void(double fraction)> fraction_done;
 
   bool IsValid(std::string* error) const;
 };
+
+// The parameters that curves of these tests determine, so the default of `bpmcal calibrate`
+// (docs/calibration.md, "The default fit"): S_n and sigma_c from uniaxial curves (the elastic
+// slope and the first fracture); a punch curve adds tau_c, a bend curve S_t. R_B is never in it:
+// no test's features pin it apart from S_n R_B^2. Chosen by measurement on blind curves
+// (bench/bench_default_fit.sh).
+std::vector<BondParam> DefaultFit(const std::vector<TextureTestKind>& tests);
 
 struct FittedParameter {
   BondParam param;
@@ -81,11 +92,15 @@ struct FittedParameter {
 
 struct CalibrationSummary {
   std::vector<FittedParameter> parameters;   // fitted ones, in options.fit order
+  std::vector<BondParam> fixed;              // not fitted: held at the start value
   BondParameters fitted;                     // all five (fixed ones = start)
   Eigen::MatrixXd correlation;               // fitted x fitted
   Eigen::VectorXd singular_values;           // of the scaled Jacobian at the optimum
   int jacobian_rank = 0;
   double condition_number = 0;
+  // The whole-curve cost 0.5 sum r^2 (the objective of strategy kCurve, calibration_objective.h)
+  // at the start point and at the result. The staged fit matches features of the curve, not this
+  // cost, so its final cost can be the larger one (a start at the data's own parameters).
   double initial_cost = 0, final_cost = 0;
   double rms_relative_residual = 0;          // sqrt(2 cost / m)
   int iterations = 0, evaluations = 0, failed_evaluations = 0;
@@ -106,6 +121,11 @@ struct CalibrationSummary {
   std::vector<TestInformation> information;
   std::string BriefReport() const;
   std::string FullReport() const;
+  // How many fitted parameters are determined (0: the fit determined nothing).
+  int DeterminedCount() const;
+  // One line: which parameters are determined, which not, which fixed, and whether the model
+  // reproduces the curves ("verdict: ..."); the last line of calibrate's output.
+  std::string Verdict() const;
   std::string InformationTable() const;  // the information by test, one row per entry
 };
 

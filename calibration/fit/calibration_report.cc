@@ -54,6 +54,10 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
                       {"profile_cost", p.profile_cost}});
   }
   j["parameters"] = params;
+  nlohmann::json fixed = nlohmann::json::array();  // not fitted: held at their start values
+  for (BondParam p : s.fixed) fixed.push_back(Name(p));
+  j["fixed"] = fixed;
+  j["verdict"] = s.Verdict();
   nlohmann::json corr = nlohmann::json::array();
   for (int a = 0; a < s.correlation.rows(); ++a) {
     std::vector<double> row(s.correlation.cols());
@@ -114,6 +118,16 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
   for (const auto& p : s.parameters)
     meta << Name(p.param) << "_std_error = " << p.std_error << "  # " << Unit(p.param)
          << (p.determined ? "" : "  (NOT determined by the data)") << "\n";
+  auto names = [](const std::vector<BondParam>& v) {  // a TOML array of parameter names
+    std::string a = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) a += (k ? ", \"" : "\"") + std::string(Name(v[k])) + "\"";
+    return a + "]";
+  };
+  std::vector<BondParam> undetermined;
+  for (const auto& p : s.parameters)
+    if (!p.determined) undetermined.push_back(p.param);
+  meta << "fixed = " << names(s.fixed) << "  # not fitted: the start values\n"
+       << "not_determined = " << names(undetermined) << "\n";
   WriteBondFile((d / "calibrated.toml").string(), s.fitted,
                 "Bond parameters calibrated by bpmcal " + std::string(kVersion) +
                     " from: " + (data.empty() ? std::string("?") : data[0]) +
@@ -121,68 +135,6 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
                 meta.str());
 
   plot::SavePlotFiles(FitSvg(o, s), d / "fit.svg");  // and fit.png, fit.pdf
-}
-
-std::string ValidateAgainstTable1(const std::string& path) {
-  std::map<std::string, double> value, err;
-  if (!std::filesystem::exists(path)) ThrowInput(path + ": file not found");
-  if (std::filesystem::path(path).extension() == ".json") {
-    std::ifstream in(path);
-    nlohmann::json j;
-    try {
-      in >> j;
-    } catch (const std::exception& e) {
-      ThrowInput(path + ": not valid JSON: " + e.what());
-    }
-    if (!j.contains("bonds") || !j["bonds"].is_object())
-      ThrowInput(path + ": no \"bonds\" object (is it a bpmcal report.json?)");
-    for (auto& [k, v] : j["bonds"].items()) {
-      if (!ParseBondParam(k)) ThrowInput(path + ": bonds." + k + ": unknown bond parameter");
-      if (!v.is_number()) ThrowInput(path + ": bonds." + k + ": expected a number");
-      value[k] = v.get<double>();
-    }
-    if (j.contains("parameters"))
-      for (auto& p : j["parameters"])  // a null error (not estimable) is left out
-        if (p.contains("name") && p["name"].is_string() && p.contains("std_error") &&
-            p["std_error"].is_number())
-          err[p["name"].get<std::string>()] = p["std_error"].get<double>();
-  } else {
-    // The strict [bonds] reader: an unknown or misspelt key is an input error.
-    const BondParameters read = ReadBondFile(path);
-    for (BondParam p : kAllBondParams) value[Name(p)] = Get(read, p);
-    const toml::table root = ParseTomlFile(path);
-    if (const toml::table* c = root["calibration"].as_table())
-      for (auto& [k, v] : *c) {
-        std::string key(k.str());
-        const std::string suffix = "_std_error";
-        if (key.size() > suffix.size() && key.ends_with(suffix))
-          if (auto x = v.value<double>()) err[key.substr(0, key.size() - suffix.size())] = *x;
-      }
-  }
-  const BondParameters t1 = paper::Table1Bonds();
-  std::ostringstream s;
-  s << "parameter                      Table 1      calibrated   rel.diff    std.error   |diff|/se\n";
-  for (BondParam p : kAllBondParams) {
-    const double ref = Get(t1, p);
-    const auto it = value.find(Name(p));
-    if (it == value.end()) {
-      s << Name(p) << ": not in the file\n";
-      continue;
-    }
-    char line[220];
-    const auto e = err.find(Name(p));
-    if (e == err.end()) {  // not fitted (or no error bar): kept at its start value
-      std::snprintf(line, sizeof line, "%-28s %11.4g %12.4g %+9.2f %%  %10s  %8s\n", Name(p), ref,
-                    it->second, 100.0 * (it->second - ref) / ref, "fixed", "-");
-    } else {
-      const double se = e->second;
-      std::snprintf(line, sizeof line, "%-28s %11.4g %12.4g %+9.2f %%  %10.3g  %8.2f\n", Name(p),
-                    ref, it->second, 100.0 * (it->second - ref) / ref, se,
-                    std::abs(it->second - ref) / se);
-    }
-    s << line;
-  }
-  return s.str();
 }
 
 }  // namespace bpm

@@ -15,8 +15,4 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
                              const std::vector<std::string>& data_files,
                              const std::vector<std::string>& curve_files = {});
 
-// `bpmcal validate`: calibrated values beside Table 1 with relative differences and the
-// reported standard errors, from a calibrated.toml or a report.json.
-std::string ValidateAgainstTable1(const std::string& path);
-
 }  // namespace bpm

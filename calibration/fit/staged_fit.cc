@@ -157,6 +157,10 @@ void ElasticStage(const CalibrationOptions& o, const std::vector<TestCurve>& raw
   e.fd_step = std::min(o.fd_step, o.elastic_fd_step);
   e.global_samples = 0;
   e.profiles = false;
+  // The elastic stage is the first half of the whole fit's progress (calibrate.cc gives the
+  // strength stage 0.55-0.8 and the final evaluations the rest).
+  e.fraction_done = nullptr;
+  if (o.fraction_done) e.fraction_done = [&o](double f) { o.fraction_done(0.05 + 0.5 * f); };
   std::vector<TestCurve> cut;
   for (std::size_t c = 0; c < raw.size(); ++c)
     cut.push_back({CutAtFraction(raw[c].curve, o.elastic_fraction, m.peak[c]), raw[c].test});
@@ -180,9 +184,24 @@ StagedFitResult RunStagedFit(const CalibrationOptions& o, const std::vector<Test
   r.fitted = o.start;
   AssignStages(o, &r);
   const MeasuredStrength measured = MeasureStrength(o, raw, progress, &r);
+  if (o.fraction_done) o.fraction_done(0.05);
   if (!r.stage1.empty()) ElasticStage(o, raw, measured, block, progress, &r);
+  if (o.fraction_done) o.fraction_done(0.55);
   if (r.stage2.empty()) return r;
-  RunStrengthStage(o, measured, block, progress, &r);
+  // Each evaluated point of the strength stage is one progress line; a round has 1 + k points
+  // (k = 1 for the common factor), so the stage's share is counted in lines.
+  const int k = r.stage2.size() > 1 && measured.groups.tests.size() > 1
+                    ? static_cast<int>(r.stage2.size())
+                    : 1;
+  const double expected = std::max(1, o.strength_rounds * (1 + k));
+  int lines = 0;
+  const CalibrationProgress counted = [&](const std::string& line) {
+    ++lines;
+    if (o.fraction_done) o.fraction_done(0.55 + 0.25 * std::min(1.0, lines / expected));
+    if (progress) progress(line);
+  };
+  RunStrengthStage(o, measured, block, counted, &r);
+  if (o.fraction_done) o.fraction_done(0.8);
   if (r.stage2.size() > 1 && !r.independent_strengths)
     r.notes.emplace_back(
         "staged fit: critical_normal_stress and critical_shear_stress were fitted "
