@@ -4,6 +4,7 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/partial_file.h"
 
 #ifdef BPMCAL_HAVE_RSVG
 #include <cairo-pdf.h>
@@ -45,7 +46,7 @@ void Draw(RsvgHandle* svg, cairo_surface_t* surface, double w, double h,
 
 bool ImageExportAvailable() { return true; }
 
-void RenderSvgFile(const std::string& svg, const std::filesystem::path& path, ImageFormat format) {
+std::string RenderSvg(const std::string& svg, ImageFormat format, const std::string& path) {
   GError* error = nullptr;
   RsvgHandle* handle = rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()),
                                                  svg.size(), &error);
@@ -88,25 +89,40 @@ void RenderSvgFile(const std::string& svg, const std::filesystem::path& path, Im
   }
   cairo_surface_destroy(surface);
   g_object_unref(handle);
-  WriteTextAtomically(path, bytes);
+  return bytes;
 }
 
 #else
 
 bool ImageExportAvailable() { return false; }
 
-void RenderSvgFile(const std::string&, const std::filesystem::path& path, ImageFormat) {
-  ThrowIo("cannot render " + path.string() + ": bpmcal was built without librsvg and cairo");
+std::string RenderSvg(const std::string&, ImageFormat, const std::string& path) {
+  ThrowIo("cannot render " + path + ": bpmcal was built without librsvg and cairo");
 }
 
 #endif
 
-void SavePlotFiles(const std::string& svg, const std::filesystem::path& svg_path) {
-  WriteTextAtomically(svg_path, svg);
-  if (!ImageExportAvailable()) return;
-  std::filesystem::path png = svg_path, pdf = svg_path;
-  RenderSvgFile(svg, png.replace_extension(".png"), ImageFormat::kPng);
-  RenderSvgFile(svg, pdf.replace_extension(".pdf"), ImageFormat::kPdf);
+void RenderSvgFile(const std::string& svg, const std::filesystem::path& path, ImageFormat format) {
+  WriteTextAtomically(path, RenderSvg(svg, format, path.string()));
+}
+
+std::vector<std::filesystem::path> PlotFiles(const std::filesystem::path& svg_path) {
+  std::vector<std::filesystem::path> files{svg_path};
+  if (!ImageExportAvailable()) return files;
+  for (const char* ext : {".png", ".pdf"})
+    files.push_back(std::filesystem::path(svg_path).replace_extension(ext));
+  return files;
+}
+
+void SavePlotFiles(const std::string& svg, const std::filesystem::path& svg_path,
+                   bool as_partial) {
+  for (const std::filesystem::path& file : PlotFiles(svg_path)) {
+    const std::filesystem::path to = as_partial ? PartialPath(file) : file;
+    if (file.extension() == ".svg")
+      WriteTextAtomically(to, svg);
+    else
+      RenderSvgFile(svg, to, file.extension() == ".png" ? ImageFormat::kPng : ImageFormat::kPdf);
+  }
 }
 
 }  // namespace bpm::plot

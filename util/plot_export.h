@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace bpm::plot {
 
@@ -18,8 +19,18 @@ bool ImageExportAvailable();
 // image export is not available.
 void RenderSvgFile(const std::string& svg, const std::filesystem::path& path, ImageFormat format);
 
+// The SVG rendered as a PNG or PDF, its bytes (what RenderSvgFile writes). `what` names the plot
+// in an error. Throws bpm::Error kIo when it cannot be rendered or export is not available.
+std::string RenderSvg(const std::string& svg, ImageFormat format, const std::string& what);
+
+// The files of one plot: svg_path and, when image export is available, its .png and .pdf.
+std::vector<std::filesystem::path> PlotFiles(const std::filesystem::path& svg_path);
+
 // Writes svg to svg_path and, when image export is available, the same drawing as .png and .pdf
-// beside it (mass_flow.svg -> mass_flow.png, mass_flow.pdf).
-void SavePlotFiles(const std::string& svg, const std::filesystem::path& svg_path);
+// beside it (mass_flow.svg -> mass_flow.png, mass_flow.pdf): the files of PlotFiles(svg_path).
+// With `as_partial`, each is written under its PartialPath (util/partial_file.h) for the caller
+// to rename with the rest of its run folder.
+void SavePlotFiles(const std::string& svg, const std::filesystem::path& svg_path,
+                   bool as_partial = false);
 
 }  // namespace bpm::plot

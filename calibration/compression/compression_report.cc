@@ -15,6 +15,7 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/partial_file.h"
+#include "util/plot_export.h"
 #include "util/svg_plot.h"
 #include "util/version.h"
 
@@ -122,6 +123,34 @@ std::string TestTitle(TextureTestKind kind) {
   }
 }
 
+// force_time.svg: the force against time from the trigger, and the half-speed check's curve.
+plot::Figure ForceTimeFigure(const CompressionOptions& o, const CompressionResult& r,
+                             const std::optional<CompressionResult>& half) {
+  plot::Figure fig(TestTitle(o.test.kind) + " (" + r.method + ")", "Time (s)", "Force (N)");
+  fig.AddLine("simulated", r.time_s, r.force_N);
+  if (half)
+    fig.AddSeries({"half speed", half->time_s, half->force_N, plot::Style::kLine, "", true});
+  return fig;
+}
+
+// force_distance.svg: the same force against the platen's (probe's, knife's) travel from the
+// trigger, in mm, as a texture analyser shows a test.
+plot::Figure ForceDistanceFigure(const CompressionOptions& o, const CompressionResult& r,
+                                 const std::optional<CompressionResult>& half) {
+  auto mm = [](const std::vector<double>& m) {
+    std::vector<double> out(m.size());
+    for (std::size_t k = 0; k < m.size(); ++k) out[k] = m[k] * 1e3;
+    return out;
+  };
+  plot::Figure fig(TestTitle(o.test.kind) + " (" + r.method + ")", "Displacement (mm)",
+                   "Force (N)");
+  fig.AddLine("simulated", mm(r.displacement_m), r.force_N);
+  if (half)
+    fig.AddSeries({"half speed", mm(half->displacement_m), half->force_N, plot::Style::kLine, "",
+                   true});
+  return fig;
+}
+
 }  // namespace
 
 void WriteCompressionOutputs(const std::string& dir, const Block& block, const BondParameters& bonds,
@@ -133,11 +162,16 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
   // complete, summary.json last: a failure (a full disk) leaves .partial files only, and no file
   // of an earlier run in the folder beside them.
   const std::filesystem::path csv = d / "force_time.csv", summary = d / "summary.json",
-                              h5 = d / "run.h5", svg = d / "force_time.svg";
-  for (const auto& p : {summary, csv, h5, svg}) {
+                              h5 = d / "run.h5", svg = d / "force_time.svg",
+                              distance_svg = d / "force_distance.svg";
+  std::vector<std::filesystem::path> outputs{csv, h5};
+  for (const auto& plot : {svg, distance_svg})
+    for (const auto& p : plot::PlotFiles(plot)) outputs.push_back(p);
+  outputs.push_back(summary);
+  for (auto p = outputs.rbegin(); p != outputs.rend(); ++p) {  // summary.json first
     std::error_code ec;
-    std::filesystem::remove(p, ec);
-    if (ec) ThrowIo("cannot remove the earlier output " + p.string() + ": " + ec.message());
+    std::filesystem::remove(*p, ec);
+    if (ec) ThrowIo("cannot remove the earlier output " + p->string() + ": " + ec.message());
   }
   WriteTextAtomically(PartialPath(csv), CurveCsv(r));
   nlohmann::json j;
@@ -170,11 +204,9 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
   }
   WriteTextAtomically(PartialPath(summary), j.dump(2) + "\n");
   WriteRunH5(PartialPath(h5), block, o, r, half);
-  plot::Figure fig(TestTitle(o.test.kind) + " (" + r.method + ")", "Time (s)", "Force (N)");
-  fig.AddLine("simulated", r.time_s, r.force_N);
-  if (half) fig.AddSeries({"half speed", half->time_s, half->force_N, plot::Style::kLine, "", true});
-  fig.Save(PartialPath(svg));
-  for (const auto& p : {csv, h5, svg, summary}) RenameOrThrow(PartialPath(p), p);
+  plot::SavePlotFiles(ForceTimeFigure(o, r, half).ToSvg(), svg, /*as_partial=*/true);
+  plot::SavePlotFiles(ForceDistanceFigure(o, r, half).ToSvg(), distance_svg, /*as_partial=*/true);
+  for (const auto& p : outputs) RenameOrThrow(PartialPath(p), p);
 }
 
 CompressionResult ReadCompressionRun(const std::string& dir) {

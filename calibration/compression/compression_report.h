@@ -1,7 +1,8 @@
 // The run folder of a compression test: force_time.csv (time_s,displacement_mm,force_N),
 // summary.json, run.h5 (the common layout of docs/output.md: the block as frame 0, the curve as
-// /timeseries, its bonds, the figures under /compression) and force_time.svg. Written
-// atomically, file by file.
+// /timeseries, its bonds, the figures under /compression), force_time.svg (force against time)
+// and force_distance.svg (force against platen displacement in mm), each plot with its .png and
+// .pdf (util/plot_export.h). Written as .partial files, renamed when all are complete.
 #pragma once
 
 #include <optional>

@@ -13,6 +13,7 @@
 #include "calibration/instrument/path_kind.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/plot_export.h"
 #include "util/svg_plot.h"
 #include "util/version.h"
 
@@ -181,7 +182,12 @@ std::vector<FolderFile> BuildImportFolder(const ImportResult& result,
   }
   files.insert(files.begin(), {"curves.csv", AllCurvesCsv(result.curves)});
   files.push_back({"import.json", ImportJson(result, names, manifest).dump(2) + "\n"});
-  files.push_back({"curves.svg", CurvesSvg(result)});
+  const std::string svg = CurvesSvg(result);
+  files.push_back({"curves.svg", svg});
+  if (plot::ImageExportAvailable()) {  // the same drawing as PNG and PDF (util/plot_export.h)
+    files.push_back({"curves.png", plot::RenderSvg(svg, plot::ImageFormat::kPng, "curves.png")});
+    files.push_back({"curves.pdf", plot::RenderSvg(svg, plot::ImageFormat::kPdf, "curves.pdf")});
+  }
   return files;
 }
 

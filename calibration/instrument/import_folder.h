@@ -7,6 +7,7 @@
 //                 command line, input file and its SHA-256)
 //   curves.svg    force against time, one series per test (a long curve is drawn from the
 //                 minimum and maximum force of 2000 buckets, so peaks stay visible)
+//   curves.png, curves.pdf  the same drawing (util/plot_export.h; not without librsvg/cairo)
 //
 // Every file is built in memory first, so a failure leaves nothing behind; a new folder is
 // written under a temporary name and renamed into place when complete.

@@ -12,6 +12,7 @@
 #include "calibration/compression/compression_report.h"
 #include "paper/defaults.h"
 #include "util/error.h"
+#include "util/plot_export.h"
 
 namespace bpm {
 namespace {
@@ -49,6 +50,31 @@ TEST(CompressionRun, ReadsBackTheCurveAndSummaryItWrote) {
   EXPECT_EQ(b.steps, 1234);
   const CurveDifference same = CompareCurves(a, b);
   EXPECT_LT(same.rms_before_peak, 1e-12);
+}
+
+TEST(CompressionRun, WritesForceAgainstDisplacementInMillimetresBesideForceAgainstTime) {
+  Block block;
+  block.positions = {Vec3(0, 0, 1e-3)};
+  block.radii = {1e-3};
+  const std::filesystem::path dir =
+      std::filesystem::path(BPMCAL_TEST_TMP) / "compression_run_force_distance";
+  std::filesystem::remove_all(dir);
+  WriteCompressionOutputs(dir.string(), block, paper::Table1Bonds(), CompressionOptions{}, Curve(),
+                          std::nullopt);
+  std::vector<std::string> plots = {"force_time.svg", "force_distance.svg"};
+  if (plot::ImageExportAvailable())
+    plots.insert(plots.end(),
+                 {"force_time.png", "force_time.pdf", "force_distance.png", "force_distance.pdf"});
+  for (const auto& f : plots) EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".partial") << e.path();
+  std::ifstream in(dir / "force_distance.svg");
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find(">Displacement (mm)</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(">Force (N)</text>"), std::string::npos);
+  // The curve ends at 0.03 mm (3e-5 m): the axis is in mm, so a tick reads 0.03, not 3e-05.
+  EXPECT_NE(svg.find(">0.03</text>"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find("e-05<"), std::string::npos);
 }
 
 // A brittle curve: rises linearly (1 N per 0.01 mm) to a first fracture of 10 N at 0.1 mm, drops

@@ -9,6 +9,7 @@
 
 #include "calibration/instrument/import_folder.h"
 #include "util/error.h"
+#include "util/plot_export.h"
 
 namespace bpm {
 namespace {
@@ -53,8 +54,10 @@ TEST(BuildImportFolder, FilesCsvQuotingAndPeaks) {
   std::vector<std::string> names;
   names.reserve(files.size());
   for (const auto& f : files) names.push_back(f.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "Block_one.csv", "curves_test.csv",
-                                             "import.json", "curves.svg"}));
+  std::vector<std::string> expected{"curves.csv", "Block_one.csv", "curves_test.csv",
+                                    "import.json", "curves.svg"};
+  if (plot::ImageExportAvailable()) expected.insert(expected.end(), {"curves.png", "curves.pdf"});
+  EXPECT_EQ(names, expected);
   const std::string& all = File(files, "curves.csv").content;
   EXPECT_NE(all.find("\"Block, \"\"one\"\"\",0.01,1e-05,50\n"), std::string::npos) << all;
   EXPECT_NE(all.find("curves,1,,2\n"), std::string::npos);  // no displacement: empty field
@@ -138,7 +141,7 @@ TEST(WriteImportFolder, NewFolderAppearsCompleteAndExistingFileIsRefused) {
 TEST(WriteImportFolder, FailedWriteIntoAnExistingFolderRemovesTheFilesItAdded) {
   const fs::path dir = fs::path(BPMCAL_TEST_TMP) / "import_folder_fails";
   fs::remove_all(dir);
-  fs::create_directories(dir / "curves.svg" / "in_the_way");  // the last file cannot replace it
+  fs::create_directories(dir / "curves.svg" / "in_the_way");  // a late file cannot replace it
   std::ofstream(dir / "Block_one.csv") << "an older import";
   const auto files = BuildImportFolder(TwoCurves(10), nlohmann::json::object());
   try {
