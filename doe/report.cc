@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "doe/analysis_html.h"
+#include "doe/anova_text.h"
 #include "doe/surface_plots.h"
 #include "util/atomic_file.h"
 #include "util/version.h"
@@ -13,18 +15,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string Fmt(const char* format, double v) {
-  if (std::isnan(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-std::string Sig(double v) { return Fmt("%.4g", v); }
-// F values as Design-Expert prints them: two decimals, small ones to four significant digits.
-std::string FText(double f) { return std::abs(f) >= 1.0 ? Fmt("%.2f", f) : Sig(f); }
-std::string PText(double p) { return std::isnan(p) ? "" : p < 1e-4 ? "< 0.0001" : Fmt("%.4f", p); }
-std::string Stars(double p) { return std::isnan(p) ? "" : p <= 0.01 ? "**" : p <= 0.05 ? "*" : ""; }
 
 json RowJson(const AnovaRow& r) {
   return {{"source", r.source}, {"sum_of_squares", r.ss},
@@ -205,7 +195,8 @@ json OptimumJson(const Analysis& a) {
   return j;
 }
 
-std::vector<fs::path> WriteAnalysis(const Analysis& a, const fs::path& dir) {
+std::vector<fs::path> WriteAnalysis(const Analysis& a, const fs::path& dir,
+                                   const std::vector<std::string>& command_line) {
   fs::create_directories(dir);
   std::vector<fs::path> paths{dir / "anova.json", dir / "anova.md"};
   WriteTextAtomically(paths[0], AnovaJson(a).dump(2) + "\n");
@@ -214,7 +205,10 @@ std::vector<fs::path> WriteAnalysis(const Analysis& a, const fs::path& dir) {
     paths.push_back(dir / "optimum.json");
     WriteTextAtomically(paths.back(), OptimumJson(a).dump(2) + "\n");
   }
-  for (const auto& p : WriteSurfacePlots(a, dir)) paths.push_back(p);
+  const std::vector<SurfacePlot> plots = SurfacePlots(a);
+  for (const auto& p : WriteSurfacePlots(plots, dir)) paths.push_back(p);
+  paths.push_back(dir / "report.html");
+  WriteTextAtomically(paths.back(), AnalysisHtml(a, plots, command_line));
   return paths;
 }
 

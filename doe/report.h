@@ -3,7 +3,9 @@
 //                 statistics, reduced models, disagreements with a published table
 //   anova.md      the same as tables a person can read, Design-Expert's layout
 //   optimum.json  the desirability optimum, continuous and per categorical level (with goals)
-//   contour_<response>_<A>_<B>.svg  the response over each pair of factors (surface_plots.h)
+//   contour_<response>_<A>_<B>.svg  the response over each pair of factors (surface_plots.h),
+//                 with .png and .pdf beside it
+//   report.html   all of it on one self-contained page, with the command line (analysis_html.h)
 // All files are written atomically.
 #pragma once
 
@@ -24,9 +26,11 @@ nlohmann::json OptimumJson(const Analysis& analysis);
 // significant digits per coefficient.
 std::string CodedEquation(const Anova& anova, int digits);
 
-// Writes the files above; returns their paths. Throws kIo.
+// Writes the files above; returns their paths. command_line (argv as recorded) goes into
+// report.html. Throws kIo.
 std::vector<std::filesystem::path> WriteAnalysis(const Analysis& analysis,
-                                                 const std::filesystem::path& dir);
+                                                 const std::filesystem::path& dir,
+                                                 const std::vector<std::string>& command_line = {});
 
 // A few lines for the terminal: per response R^2 and model p, disagreements, the optimum.
 std::string AnalysisBrief(const Analysis& analysis);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "doe/plot.h"
-#include "util/atomic_file.h"
+#include "util/plot_export.h"
 #include "util/svg_plot.h"
 
 namespace bpm::doe {
@@ -172,8 +172,8 @@ std::string PairSvg(const PlotContext& p, Index i, Index j) {
 
 }  // namespace
 
-std::vector<fs::path> WriteSurfacePlots(const Analysis& a, const fs::path& dir) {
-  std::vector<fs::path> paths;
+std::vector<SurfacePlot> SurfacePlots(const Analysis& a) {
+  std::vector<SurfacePlot> plots;
   const auto& factors = a.data.factors;
   const Index k = static_cast<Index>(factors.size());
   for (const auto& r : a.responses) {
@@ -185,14 +185,31 @@ std::vector<fs::path> WriteSurfacePlots(const Analysis& a, const fs::path& dir) 
     const PlotContext p{a, r, measured};
     for (Index i = 0; i < k; ++i) {
       for (Index j = i + 1; j < k; ++j) {
-        fs::path path = dir / ("contour_" + FileSafe(r.name) + "_" + FileSafe(factors[i].name) +
-                               "_" + FileSafe(factors[j].name) + ".svg");
-        WriteTextAtomically(path, PairSvg(p, i, j));
-        paths.push_back(std::move(path));
+        plots.push_back({r.name,
+                         "contour_" + FileSafe(r.name) + "_" + FileSafe(factors[i].name) + "_" +
+                             FileSafe(factors[j].name) + ".svg",
+                         PairSvg(p, i, j)});
       }
     }
   }
+  return plots;
+}
+
+std::vector<fs::path> WriteSurfacePlots(const std::vector<SurfacePlot>& plots,
+                                        const fs::path& dir) {
+  std::vector<fs::path> paths;
+  for (const SurfacePlot& plot : plots) {
+    const fs::path svg = dir / plot.file_name;
+    plot::SavePlotFiles(plot.svg, svg);  // and .png, .pdf
+    paths.push_back(svg);
+    if (!plot::ImageExportAvailable()) continue;
+    for (const char* ext : {".png", ".pdf"}) paths.push_back(fs::path(svg).replace_extension(ext));
+  }
   return paths;
+}
+
+std::vector<fs::path> WriteSurfacePlots(const Analysis& a, const fs::path& dir) {
+  return WriteSurfacePlots(SurfacePlots(a), dir);
 }
 
 }  // namespace bpm::doe

@@ -9,16 +9,30 @@
 //   - over two categorical factors: bars over the levels of the second, one panel per level of
 //     the first.
 // Continuous factors off the axes sit at coded 0. Each panel is titled with its level's name.
+// Each plot is also written as .png and .pdf beside the .svg (util/plot_export.h) when bpmcal is
+// built with librsvg and cairo.
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "doe/analysis.h"
 
 namespace bpm::doe {
 
-// Writes the plots into dir; returns their paths. Throws kIo.
+struct SurfacePlot {
+  std::string response;   // the response's name
+  std::string file_name;  // contour_<response>_<A>_<B>.svg
+  std::string svg;        // the document
+};
+
+// Every plot, in the order of the responses and of the factor pairs (A before B).
+std::vector<SurfacePlot> SurfacePlots(const Analysis& analysis);
+
+// Writes the plots into dir (each .svg with its .png and .pdf); returns their paths. Throws kIo.
+std::vector<std::filesystem::path> WriteSurfacePlots(const std::vector<SurfacePlot>& plots,
+                                                     const std::filesystem::path& dir);
 std::vector<std::filesystem::path> WriteSurfacePlots(const Analysis& analysis,
                                                      const std::filesystem::path& dir);
 

@@ -24,3 +24,9 @@ foreach(module util bond_model calibration discharge doe apps)
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT ${BPMCAL_TEST_TIMEOUT})
   endforeach()
 endforeach()
+# The browser test decodes chromium's screenshot with cairo (the PNG reader bpm_util links for
+# plot_export.h); without cairo it builds and fails, saying so.
+if(TARGET test_apps_report_html_browser AND TARGET PkgConfig::BPM_RSVG)
+  target_link_libraries(test_apps_report_html_browser PRIVATE PkgConfig::BPM_RSVG)
+  target_compile_definitions(test_apps_report_html_browser PRIVATE BPMCAL_TEST_HAVE_CAIRO=1)
+endif()

@@ -237,7 +237,8 @@ void AddCalibrateCommand(CLI::App& app) {
     }
     if (!lead) return;
     meter.Done();
-    bpm::WriteCalibrationOutputs(a->out, o, s, a->data, curve_files);
+    bpm::WriteCalibrationOutputs(a->out, o, s, a->data, curve_files,
+                                 bpmcal::RecordedCommandLine());
     std::cout << s.FullReport() << "calibrate: results in " << a->out << "\n"
               << s.Verdict() << "\n";
     // A fit that determined nothing is a failure (exit 1), not a result to use: the outputs

@@ -320,7 +320,7 @@ void RunAnalyzeCommand(const AnalyzeArgs& a) {
   o.published_anova_file = a.compare;
   const bpm::doe::Analysis analysis = bpm::doe::Analyze(a.results, o);
   std::cout << bpm::doe::AnalysisBrief(analysis);
-  for (const auto& p : bpm::doe::WriteAnalysis(analysis, a.out))
+  for (const auto& p : bpm::doe::WriteAnalysis(analysis, a.out, bpmcal::RecordedCommandLine()))
     std::cout << "wrote " << p.string() << "\n";
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bond_model/io/bond_table.h"
+#include "calibration/fit/calibration_html.h"
 #include "calibration/fit/fit_plot.h"
 #include "paper/defaults.h"
 #include "util/atomic_file.h"
@@ -19,7 +20,8 @@ namespace bpm {
 
 void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o,
                              const CalibrationSummary& s, const std::vector<std::string>& data,
-                             const std::vector<std::string>& curve_files) {
+                             const std::vector<std::string>& curve_files,
+                             const std::vector<std::string>& command_line) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
   nlohmann::json j;
@@ -134,7 +136,10 @@ void WriteCalibrationOutputs(const std::string& dir, const CalibrationOptions& o
                     "\nSI units. Read by `bpmcal compress --bonds` and `bpmcal discharge --bonds`.",
                 meta.str());
 
-  plot::SavePlotFiles(FitSvg(o, s), d / "fit.svg");  // and fit.png, fit.pdf
+  const std::string fit_svg = FitSvg(o, s);
+  plot::SavePlotFiles(fit_svg, d / "fit.svg");  // and fit.png, fit.pdf
+  WriteTextAtomically(d / "report.html",
+                      CalibrationHtml(s, {command_line, data, curve_files, fit_svg}));
 }
 
 }  // namespace bpm
