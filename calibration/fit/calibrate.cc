@@ -67,7 +67,7 @@ std::string SettingToChange(const CalibrationOptions& o, const std::string& fail
   s.precision(2);
   s << ". To change: lower dt in the [compression] table of the --config file (now "
     << o.compression.dt << " s";
-  if (recommended > 0.0) s << "; dt = " << 0.9 * recommended / scale << " would pass";
+  if (recommended > 0.0) s << "; dt = " << 0.9 * recommended / scale << " s would pass";
   s << "), or start the stiffest parameters lower (--start-scale, e.g. rb=0.8 or sn=0.5: a larger "
        "bond radius or normal stiffness makes the bonds stiffer than the time step allows), or "
        "narrow their bounds";
