@@ -1,7 +1,7 @@
 // report.html opened in a real browser: Debian's chromium, headless, renders the report of
 // `bpmcal doe analyze` (run through the executable, in a folder whose name has < & > in it) and
-// of a calibration run folder (WriteCalibrationOutputs, as `bpmcal calibrate` writes it) to a
-// PNG screenshot, which must be a PNG of the window's size and not a blank page: the tables'
+// of `bpmcal calibrate` (on the shipped curve cut short, its file named with < & >) to a PNG
+// screenshot, which must be a PNG of the window's size and not a blank page: the tables'
 // text and the inlined plots leave many dark and coloured pixels. The screenshot is decoded with
 // cairo (scripts/setup installs libcairo2-dev). Needs chromium (scripts/setup installs it):
 // without it the test fails, as a missing browser is a broken set-up.
@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #ifdef BPMCAL_TEST_HAVE_CAIRO
@@ -22,8 +23,6 @@
 #endif
 
 #include "../support/cli_runner.h"
-#include "calibration/fit/calibration_report.h"
-#include "paper/defaults.h"
 
 namespace bpm::testing {
 namespace {
@@ -132,8 +131,8 @@ class ReportInBrowser : public ::testing::Test {
   // dir_ has a plain name (the CLI runner's log goes there); the report folders have < & >.
   void SetUp() override {
     ASSERT_TRUE(HaveChromium()) << "chromium not found: run scripts/setup (it installs chromium)";
-    dir_ =
-        FreshDir("report_browser_", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = FreshDir("report_browser_",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   fs::path dir_;
 };
@@ -150,30 +149,48 @@ TEST_F(ReportInBrowser, DoeAnalysisReportRendersToANonBlankPage) {
   ExpectRendered(dir_ / "out <&>" / "report.html", "doe analyze");
 }
 
-TEST_F(ReportInBrowser, CalibrationReportRendersToANonBlankPage) {
-  CalibrationSummary s;
-  s.fitted = paper::Table1Bonds();
-  ForceCurve c;
-  c.name = "block <1> & co";
-  for (int k = 0; k <= 40; ++k) {
-    c.time_s.push_back(0.1 * k);
-    c.force_N.push_back(k <= 10 ? k : k <= 15 ? 10.0 - (k - 10) : 5.0 + 0.36 * (k - 15));
+// The shipped curve's header and its samples up to 0.7 mm (past its first fracture), so that the
+// calibration takes seconds, saved under a name with < & > in it.
+fs::path ShortCurve(const fs::path& dir) {
+  std::ifstream in(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/synthetic_table1_taxt.txt");
+  const fs::path path = dir / "short <&> taxt.txt";
+  std::ofstream out(path);
+  bool data = false;
+  for (std::string line; std::getline(in, line);) {
+    if (data) {
+      std::istringstream cells(line);
+      double force = 0, mm = 0;
+      if (cells >> force >> mm && mm > 0.7) break;
+    }
+    out << line << "\n";
+    data = data || line.rfind("Force (g)", 0) == 0;
   }
-  s.measured = {c};
-  s.simulated = {c};
-  s.tests = {TextureTest{}};
-  FittedParameter sn;
-  sn.param = BondParam::kNormalStiffness;
-  sn.value = Get(s.fitted, sn.param);
-  sn.std_error = 0.02 * sn.value;
-  sn.relative_error = 0.02;
-  s.parameters = {sn};
-  s.adequacy.curves = {{c.name, 10.0, 10.0, 0.01, 0.0, 0.01, 0.002, true}};
-  s.adequacy.adequate = true;
-  const std::string file = (dir_ / "a <&> b.txt").string();
-  WriteCalibrationOutputs((dir_ / "cal <&>").string(), CalibrationOptions{}, s, {file}, {file},
-                          {"bpmcal", "calibrate", "--data", file, "--out", "cal"});
-  ExpectRendered(dir_ / "cal <&>" / "report.html", "calibrate");
+  return path;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(ReportInBrowser, CalibrationReportRendersToANonBlankPage) {
+  const fs::path curve = ShortCurve(dir_), out_dir = dir_ / "cal <&>";
+  std::string out;
+  // Exit 0 (something determined) or 1 (nothing determined: the outputs are kept); either way
+  // the run folder has its report.
+  const int code = RunBpmcal("calibrate --data " + Quoted(curve) + " --block " + BPMCAL_SOURCE_DIR +
+                                 "/experiments_data/block_seed1.h5 "
+                                 "--no-profiles --max-iterations 3 --out " +
+                                 Quoted(out_dir),
+                             dir_, &out);
+  ASSERT_TRUE(code == 0 || code == 1) << out;
+  const std::string html = Slurp(out_dir / "report.html");
+  // calibrate passes its command line: recorded, shell-quoted, escaped.
+  EXPECT_NE(html.find("bpmcal calibrate --data &apos;" + dir_.string() +
+                      "/short &lt;&amp;&gt; taxt.txt&apos;"),
+            std::string::npos)
+      << html.substr(0, 2000);
+  ExpectRendered(out_dir / "report.html", "calibrate");
 }
 
 }  // namespace
