@@ -227,7 +227,7 @@ void AddCalibrateCommand(CLI::App& app) {
     bpm::CalibrationSummary s;
     try {
       s = bpm::Calibrate(o, curves, block, [lead, &last_line](const std::string& line) {
-        last_line = line.substr(0, 60);
+        last_line = line.size() > 64 ? line.substr(0, 61) + "..." : line;
         if (lead && !std::getenv("BPMCAL_QUIET")) std::cerr << "calibrate: " << line << "\n";
       });
     } catch (const bpm::Error& e) {

@@ -44,6 +44,7 @@ struct CalibrationOptions {
   int strength_rounds = 6;                       // kStaged: at most this many 2-point rounds
   double strength_tolerance = 0.003;             // kStaged: |ln P_sim/P_meas| to stop at
   bool polish = false;                           // kStaged: whole-curve LM afterwards
+  // What to fit; `bpmcal calibrate` without --fit takes DefaultFit(tests) instead of all five.
   std::vector<BondParam> fit = {kAllBondParams.begin(), kAllBondParams.end()};
   BondParameters start;                          // start point; fixed parameters stay here
   std::vector<ParamBounds> bounds;               // per kAllBondParams index; empty: defaults
