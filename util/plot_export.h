@@ -19,9 +19,9 @@ bool ImageExportAvailable();
 // image export is not available.
 void RenderSvgFile(const std::string& svg, const std::filesystem::path& path, ImageFormat format);
 
-// The SVG rendered as a PNG or PDF, its bytes (what RenderSvgFile writes). `what` names the plot
+// The SVG rendered as a PNG or PDF, its bytes (what RenderSvgFile writes). `path` names the plot
 // in an error. Throws bpm::Error kIo when it cannot be rendered or export is not available.
-std::string RenderSvg(const std::string& svg, ImageFormat format, const std::string& what);
+std::string RenderSvg(const std::string& svg, ImageFormat format, const std::string& path);
 
 // The files of one plot: svg_path and, when image export is available, its .png and .pdf.
 std::vector<std::filesystem::path> PlotFiles(const std::filesystem::path& svg_path);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <ranges>
 #include <sstream>
 
 #include "bond_model/io/bond_table.h"
@@ -168,10 +169,10 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
   for (const auto& plot : {svg, distance_svg})
     for (const auto& p : plot::PlotFiles(plot)) outputs.push_back(p);
   outputs.push_back(summary);
-  for (auto p = outputs.rbegin(); p != outputs.rend(); ++p) {  // summary.json first
+  for (const auto& p : outputs | std::views::reverse) {  // summary.json first
     std::error_code ec;
-    std::filesystem::remove(*p, ec);
-    if (ec) ThrowIo("cannot remove the earlier output " + p->string() + ": " + ec.message());
+    std::filesystem::remove(p, ec);
+    if (ec) ThrowIo("cannot remove the earlier output " + p.string() + ": " + ec.message());
   }
   WriteTextAtomically(PartialPath(csv), CurveCsv(r));
   nlohmann::json j;

@@ -32,7 +32,7 @@ html::Table ParameterTable(const CalibrationSummary& s) {
     if (it == s.parameters.end()) {
       t.rows.push_back({Name(p), ShortName(p), Unit(p), Num(Get(s.fitted, p)),
                         Num(Get(s.fitted, p)), "-", "-", "fixed"});
-      t.row_class.push_back("fixed");
+      t.row_class.emplace_back("fixed");
       continue;
     }
     std::string verdict = it->determined ? "determined" : "NOT determined";
@@ -40,7 +40,7 @@ html::Table ParameterTable(const CalibrationSummary& s) {
     if (!it->determined && !it->suggestion.empty()) verdict += " (" + it->suggestion + ")";
     t.rows.push_back({Name(p), ShortName(p), Unit(p), Num(it->start), Num(it->value),
                       Num(it->std_error), Percent(it->relative_error), verdict});
-    t.row_class.push_back(it->determined ? "" : "bad");
+    t.row_class.emplace_back(it->determined ? "" : "bad");
   }
   return t;
 }
@@ -63,7 +63,7 @@ html::Table CurveTable(const CalibrationSummary& s, const CalibrationHtmlInputs&
                       c < in.curve_files.size() ? in.curve_files[c] : "", Num(a.peak_N),
                       Num(a.simulated_peak_N), Percent(a.rms), Percent(a.peak), Percent(a.noise),
                       a.reproduced ? "yes" : "NO"});
-    t.row_class.push_back(a.reproduced ? "" : "bad");
+    t.row_class.emplace_back(a.reproduced ? "" : "bad");
   }
   return t;
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -90,7 +91,7 @@ Pixels Count(const fs::path& png) {
     for (int y = 0; y < p.height; ++y) {
       for (int x = 0; x < p.width; ++x) {
         std::uint32_t v;
-        std::memcpy(&v, data + y * stride + 4 * x, 4);
+        std::memcpy(&v, data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
         const int r = v >> 16 & 255, g = v >> 8 & 255, b = v & 255;
         if (r < 100 && g < 100 && b < 100) ++p.dark;
         if (std::max({r, g, b}) - std::min({r, g, b}) > 60) ++p.coloured;
@@ -99,6 +100,7 @@ Pixels Count(const fs::path& png) {
   }
   cairo_surface_destroy(s);
 #else
+  (void)png;
   ADD_FAILURE() << "this test was built without cairo, which decodes the screenshot: install "
                    "libcairo2-dev (scripts/setup) and configure again";
 #endif
@@ -153,7 +155,7 @@ TEST_F(ReportInBrowser, DoeAnalysisReportRendersToANonBlankPage) {
 // calibration takes seconds, saved under a name with < & > in it.
 fs::path ShortCurve(const fs::path& dir) {
   std::ifstream in(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/synthetic_table1_taxt.txt");
-  const fs::path path = dir / "short <&> taxt.txt";
+  fs::path path = dir / "short <&> taxt.txt";
   std::ofstream out(path);
   bool data = false;
   for (std::string line; std::getline(in, line);) {

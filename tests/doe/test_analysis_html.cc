@@ -35,7 +35,7 @@ std::size_t Count(const std::string& text, const std::string& what) {
 // once into that folder's out/; returns the folder.
 const fs::path& AnalysisDir() {
   static const fs::path dir = [] {
-    const fs::path d = fs::path(BPMCAL_TEST_TMP) / "doe <&> 'data'";
+    fs::path d = fs::path(BPMCAL_TEST_TMP) / "doe <&> 'data'";
     fs::remove_all(d);
     fs::create_directories(d);
     fs::copy_file(kData + "table4_box_behnken.csv", d / "table4.csv");
