@@ -6,6 +6,9 @@
 #            other three fixed at Table 1)
 #   curve5   --strategy curve --fit all: the whole-curve Levenberg-Marquardt fit of all five
 #   staged5  --fit all: the staged fit of all five (the default before --fit auto)
+#   +punch   the default with a punch curve of the same hidden block beside the uniaxial one
+#            (4 mm probe to 1.5 mm, as the shipped punch curve; the default then fits S_n,
+#            sigma_c and tau_c); its RMS and peak columns are the worse of the two curves
 # Prints, per case and fit: the adequacy of the fitted set on the whole curve (RMS misfit and peak
 # error, % of the measured peak; "yes" when within the 10 % limits), the parameters reported
 # determined, S_n R_B^2 and sigma_c over the hidden values (S_n R_B^2 sets the elastic slope), the
@@ -43,7 +46,10 @@ try:
     j = json.load(open(out + "/report.json"))
 except OSError:
     print(f"{case:6} {fit:8} no report (exit {rc})"); sys.exit()
-c = j["adequacy"]["curves"][0]
+cs = j["adequacy"]["curves"]
+c = max(cs, key=lambda x: x["rms_of_peak"])
+c = dict(c, peak_error=max((x["peak_error"] for x in cs), key=abs),
+         reproduced=all(x["reproduced"] for x in cs))
 b = j["bonds"]
 sym = {"normal_stiffness_per_area": "S_n", "shear_stiffness_per_area": "S_t",
        "critical_normal_stress": "sigma_c", "critical_shear_stress": "tau_c", "disk_radius": "R_B"}
@@ -81,4 +87,11 @@ for c in "${CASES[@]}"; do
   "$BIN" calibrate --data "$d/curve.txt" --block "$BLOCK" --fit all --no-profiles \
     --out "$d/staged5" >"$d/staged5.log" 2>&1 || rc=$?
   row "$name" staged5 "$d/staged5" "$rc" "$sn" "$sig" "$rb"
+  "$BIN" compress --block "$BLOCK" --bonds "$d/hidden.toml" --test punch --method accelerated \
+    --speed-factor 1200 --max-displacement 1.5 --taxt-export "$d/punch.txt" --noise-g 1.0 \
+    --noise-seed 1 --out "$d/compress_punch" >/dev/null
+  rc=0
+  "$BIN" calibrate --data "$d/curve.txt" --data "punch:$d/punch.txt" --block "$BLOCK" \
+    --no-profiles --out "$d/joint" >"$d/joint.log" 2>&1 || rc=$?
+  row "$name" +punch "$d/joint" "$rc" "$sn" "$sig" "$rb"
 done

@@ -744,7 +744,7 @@ CalibrationSummary Calibrate(const CalibrationOptions& o, const std::vector<Test
     for (int k = 0; k < n; ++k)
       staged_theta[k] = std::log(Get(staged.fitted, o.fit[k]) / Get(o.start, o.fit[k]));
     s.iterations += staged.elastic.iterations;
-    for (const auto& note : staged.notes) s.notes.push_back(note);
+    for (const auto& note : staged.notes) s.notes.push_back(note + SettingToChange(o, note));
   }
   std::vector<Eigen::VectorXd> starts = GlobalStage(o, box, obj, progress, &s);
   // Shares of the whole for the time left: the staged fit reports up to 0.8 itself.
