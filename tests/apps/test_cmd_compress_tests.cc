@@ -35,8 +35,8 @@ nlohmann::json RunTest(const std::string& name, const std::string& test_args, fs
 }
 
 void ExpectTheUniaxialRunsFiles(const fs::path& run) {
-  for (const char* f : {"force_time.csv", "force_time.svg", "summary.json", "run.h5",
-                        "manifest.json"})
+  for (const char* f : {"force_time.csv", "force_time.svg", "force_distance.svg", "summary.json",
+                        "run.h5", "manifest.json"})
     EXPECT_TRUE(fs::is_regular_file(run / f)) << f;
   std::ifstream csv(run / "force_time.csv");
   std::string header;
