@@ -44,6 +44,7 @@ namespace {
 }
 
 constexpr int kBlock = 64;  // pairs sorted into contact / no contact at a time
+constexpr int kAhead = 16;  // pairs: how far ahead the positions are prefetched
 
 }  // namespace
 
@@ -57,6 +58,10 @@ int BPM_PAIR_PASS_FN(const Args& a, int begin, int end) {
     int list[kBlock];
     int nlist = 0;
     for (int k = c0; k < c1; ++k) {
+      // The second spheres are scattered in memory: their positions are fetched a few pairs
+      // ahead, and a contact's velocities as soon as it is found, for the lanes below (perf: the
+      // loads of x_j stalled this loop).
+      if (k + kAhead < end) __builtin_prefetch(a.x + 3 * a.pair_j[k + kAhead]);
       const int i = a.pair_i[k], j = a.pair_j[k];
       const double *xi = a.x + 3 * i, *xj = a.x + 3 * j;
       const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
@@ -70,6 +75,8 @@ int BPM_PAIR_PASS_FN(const Args& a, int begin, int end) {
         }
         continue;
       }
+      __builtin_prefetch(a.v + 3 * j);
+      __builtin_prefetch(a.w + 3 * j);
       list[nlist++] = k;
     }
     contacts += nlist;

@@ -231,6 +231,7 @@ class Simulation {
   struct WallPose {
     Mat3 rot;
     Vec3 plane_p, plane_n, centre, omega, velocity, rest_velocity, surface;
+    double smooth_cos = 1.0;  // cos(Wall::smooth_angle): two mesh hits closer than it are one
     bool moving = false, has_surface = false;
     Vec3 VelocityAt(const Vec3& x) const;  // Wall::VelocityAt at this step's time
   };
@@ -240,6 +241,14 @@ class Simulation {
   // Mesh candidates per particle (CSR), built with the neighbour list.
   std::vector<int> tri_start_;
   std::vector<std::pair<int, int>> tri_;  // (wall, triangle)
+  // Per mesh wall, per triangle: its plane n.x = offset (unit n, body frame; BuildMeshIndex). A
+  // candidate farther from the plane than its radius cannot touch the triangle.
+  struct TrianglePlane {
+    Vec3 n;
+    double offset;
+  };
+  std::vector<std::vector<TrianglePlane>> tri_plane_;
+  static std::vector<TrianglePlane> TrianglePlanes(const TriMesh& mesh);
   struct MeshIndex;
   std::vector<std::shared_ptr<MeshIndex>> mesh_index_;  // per wall (null for planes)
   double wall_reach_speed_ = 0.0;  // m/s, fastest wall-point speed (for the rebuild test)

@@ -58,6 +58,7 @@ int Simulation::ForcePass(double dt, bool kick) {
     q.has_surface = wall.type == WallType::kPlane;
     q.surface = q.rot * wall.surface_velocity;
     q.velocity = wall.motion.velocity;
+    q.smooth_cos = std::cos(wall.smooth_angle);
   }
   contacts_ = 0;
   wall_overflow_ = false;
@@ -219,7 +220,8 @@ namespace {
 struct MeshHit {
   int wall, tri;
   TriangleFeature feature;
-  Vec3 point_body;  // closest point, body frame
+  Vec3 point_body;   // closest point, body frame
+  Vec3 centre_body;  // the sphere's centre, body frame
   double dist;
 };
 
@@ -245,7 +247,7 @@ bool SharesFeature(const TriMesh& m, const MeshHit& h, int other_tri) {
 // the test read dist back from there (a store-to-load stall in the loop over the planes that
 // every sphere runs every step; perf annotate).
 [[gnu::noinline]] void PushPlaneHit(std::vector<MeshHit>* hits, int wall, double dist) {
-  hits->push_back({wall, -1, TriangleFeature::kFace, Vec3::Zero(), dist});
+  hits->push_back({wall, -1, TriangleFeature::kFace, Vec3::Zero(), Vec3::Zero(), dist});
 }
 
 // A plane whose normal is +-e_axis (axis -1: any other plane) at plane_p[axis] = offset.
@@ -286,7 +288,16 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
   std::vector<AxisPlane> axis_planes(nplanes);
   for (int q = 0; q < nplanes; ++q) axis_planes[q] = AxisPlaneOf(pose[planes[q]]);
   WallSlot fresh[kWallSlots];
+  // The slots of a sphere a few ahead that had a wall contact last step: a cache miss otherwise
+  // (a sphere's slots are 832 bytes apart from the next one's; perf annotate).
+  constexpr int kAhead = 4;
   for (int i = lo; i < hi; ++i) {
+    if (i + kAhead < hi && wall_nslots_[i + kAhead] > 0) {
+      const char* s = reinterpret_cast<const char*>(
+          &wall_slots_[static_cast<std::size_t>(i + kAhead) * kWallSlots]);
+      __builtin_prefetch(s);
+      __builtin_prefetch(s + 64);
+    }
     wall_f_[i].setZero();
     wall_t_[i].setZero();
     if (!p_.active[i] || p_.fixed[i] || nw == 0) {
@@ -317,15 +328,25 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
       wall_nslots_[i] = 0;
       continue;
     }
+    // The candidates come wall by wall (BuildNeighbors): the centre in the body frame once per
+    // wall. Farther than the radius (plus a margin well above rounding, 1e-12 m) from a
+    // triangle's plane, a sphere is farther from the triangle too: it is skipped unmeasured.
+    int xb_wall = -1;
+    Vec3 xb = Vec3::Zero();
+    const double plane_limit = ri + 1e-12;
     for (int q = tri_start_[i]; q < tri_start_[i + 1]; ++q) {
       const auto [w, t] = tri_[q];
-      const Wall& wall = walls_[w];
-      const TriMesh& m = *wall.mesh;
-      const Vec3 xb = pose[w].rot.transpose() * (xi - pose[w].centre) + wall.motion.rotation_point;
+      if (w != xb_wall) {
+        xb = pose[w].rot.transpose() * (xi - pose[w].centre) + walls_[w].motion.rotation_point;
+        xb_wall = w;
+      }
+      const TrianglePlane& pl = tri_plane_[w][t];
+      if (std::abs(pl.n.dot(xb) - pl.offset) > plane_limit) continue;
+      const TriMesh& m = *walls_[w].mesh;
       const ClosestPoint cp =
           ClosestPointOnTriangle(xb, m.Vertex(t, 0), m.Vertex(t, 1), m.Vertex(t, 2));
       const double dist = (xb - cp.point).norm();
-      if (dist < ri && dist > 0.0) hits.push_back({w, t, cp.feature, cp.point, dist});
+      if (dist < ri && dist > 0.0) hits.push_back({w, t, cp.feature, cp.point, xb, dist});
     }
     // Faces first, then edges/vertices, each by distance: the dedup below keeps the best.
     if (hits.size() > 1)
@@ -334,9 +355,6 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
         if (fa != fb) return fa;
         return a.dist < b.dist;
       });
-    auto xb_of = [&](int w) {
-      return Vec3(pose[w].rot.transpose() * (xi - pose[w].centre) + walls_[w].motion.rotation_point);
-    };
     int accepted[kWallSlots * 4];
     int nacc = 0;
     for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
@@ -344,8 +362,8 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
       bool dup = false;
       if (hit.tri >= 0) {
         const bool convex = walls_[hit.wall].convex;
-        const double smooth_cos = std::cos(walls_[hit.wall].smooth_angle);
-        const Vec3 xb = xb_of(hit.wall);
+        const double smooth_cos = pose[hit.wall].smooth_cos;
+        const Vec3& xb = hit.centre_body;
         for (int a = 0; a < nacc && !dup; ++a) {
           const MeshHit& o = hits[accepted[a]];
           if (o.wall != hit.wall || o.tri < 0) continue;
@@ -387,8 +405,7 @@ void Simulation::ComputeWallForces(double dt, int lo, int hi, std::vector<int>* 
       if (hit.tri < 0) {
         nrm = -q.plane_n;
       } else {
-        const Vec3 xb = q.rot.transpose() * (xi - q.centre) + walls_[w].motion.rotation_point;
-        nrm = q.rot * ((hit.point_body - xb) / hit.dist);
+        nrm = q.rot * ((hit.point_body - hit.centre_body) / hit.dist);
       }
       const double overlap = ri - hit.dist;
       CheckOverlap(i, -1, overlap);

@@ -81,8 +81,21 @@ struct Simulation::MeshIndex {
   }
 };
 
+// A degenerate triangle gets the zero normal (Eigen's normalized() of a zero vector): its plane
+// distance is then 0, so the test never skips it.
+std::vector<Simulation::TrianglePlane> Simulation::TrianglePlanes(const TriMesh& mesh) {
+  std::vector<TrianglePlane> planes(mesh.size());
+  for (std::size_t t = 0; t < mesh.size(); ++t) {
+    const Vec3 a = mesh.Vertex(t, 0);
+    const Vec3 n = (mesh.Vertex(t, 1) - a).cross(mesh.Vertex(t, 2) - a).normalized();
+    planes[t] = {n, n.dot(a)};
+  }
+  return planes;
+}
+
 void Simulation::BuildMeshIndex() {
   mesh_index_.assign(walls_.size(), nullptr);
+  tri_plane_.assign(walls_.size(), {});
   wall_reach_speed_ = 0.0;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
@@ -92,6 +105,7 @@ void Simulation::BuildMeshIndex() {
       index->Build(*wall.mesh, 2.0 * max_radius_ + skin_, wall.motion.rotation_point);
       reach = index->reach;
       mesh_index_[w] = index;
+      tri_plane_[w] = TrianglePlanes(*wall.mesh);
     }
     // A plane is tested every step against every sphere; only meshes need lists.
     if (wall.type == WallType::kMesh && !wall.hinge.enabled())
