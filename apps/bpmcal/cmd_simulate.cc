@@ -58,8 +58,10 @@ void AddSimulateCommand(CLI::App& app) {
     // setting of the run.
     nlohmann::json scene_files = nlohmann::json::array();
     for (const auto& in : m.inputs) scene_files.push_back(in.sha256);
+    const bpm::RunKey key = bpm::RunKey("simulate").Add("inputs", scene_files);
     bpm::RunLoopOptions lo;
-    lo.run_key = bpm::RunKey("simulate").Add("inputs", scene_files).Digest();
+    lo.run_key = key.Digest();
+    lo.run_key_fields = key.fields().dump();  // a refused resume names the inputs that differ
     lo.checkpoint = ck;
     lo.total_steps = std::llround(scene.duration / scene.options.dt);
     bpmcal::Progress progress("simulate");

@@ -198,7 +198,10 @@ CompressionResult RunCompression(const Block& block, const BondParameters& bonds
     return !(o.drop_fraction > 0.0 && r.displacement_at_peak < d &&
              f < o.drop_fraction * r.peak_force);
   };
-  RunLoop run(&sim, {CompressionRunKey(block, bonds, o), ckpt, -1}, std::move(hooks));
+  const RunKey key = CompressionRunKeyFields(block, bonds, o);
+  RunLoopOptions lo{key.Digest(), ckpt, -1};
+  lo.run_key_fields = key.fields().dump();  // a refused resume names the inputs that differ
+  RunLoop run(&sim, lo, std::move(hooks));
   run.Start();
   run.Run();
   r.initial_stiffness = CompressionInitialStiffness(r);

@@ -8,6 +8,11 @@ namespace bpm {
 
 std::string CompressionRunKey(const Block& block, const BondParameters& b,
                               const CompressionOptions& o) {
+  return CompressionRunKeyFields(block, b, o).Digest();
+}
+
+RunKey CompressionRunKeyFields(const Block& block, const BondParameters& b,
+                               const CompressionOptions& o) {
   Sha256 h;  // the block's geometry and bond list, bit for bit
   auto put = [&h](double v) { h.Update(&v, sizeof v); };
   for (const Vec3& x : block.positions) {
@@ -49,7 +54,7 @@ std::string CompressionRunKey(const Block& block, const BondParameters& b,
                      {"support_radius", t.support_radius},
                      {"settle_time", t.settle_time},
                      {"segments", t.segments}});
-  return key.Digest();
+  return key;
 }
 
 void SaveCompressionState(const CompressionResult& r, const CompressionLoopState& loop,

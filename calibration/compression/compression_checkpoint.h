@@ -7,6 +7,7 @@
 
 #include "bond_model/io/checkpoint.h"
 #include "calibration/compression/compression.h"
+#include "util/run_key.h"
 
 namespace bpm {
 
@@ -20,6 +21,10 @@ struct CompressionLoopState {
 // numbers (not the thread count: results do not depend on it).
 std::string CompressionRunKey(const Block& block, const BondParameters& bonds,
                               const CompressionOptions& options);
+// The same key with its fields by name (RunKey::fields), which a checkpoint stores so that a
+// refused resume names the inputs that differ; CompressionRunKey is its Digest().
+RunKey CompressionRunKeyFields(const Block& block, const BondParameters& bonds,
+                               const CompressionOptions& options);
 
 void SaveCompressionState(const CompressionResult& r, const CompressionLoopState& loop,
                           CheckpointData* c);

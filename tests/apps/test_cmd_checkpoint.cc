@@ -16,6 +16,7 @@
 
 #include "../support/cli_runner.h"
 #include "../support/kill_resume.h"
+#include "util/sha256.h"
 
 namespace {
 
@@ -172,6 +173,62 @@ TEST(CheckpointResume, CheckpointOfAnotherSceneIsRefusedWithExitCode2) {
                                     dir, &out),
             2);
   EXPECT_NE(out.find("made by a different run"), std::string::npos) << out;
+}
+
+// One sphere dropped onto a floor: a scene of one file, run to its end with checkpoints.
+void WriteDropScene(const fs::path& dir, double duration) {
+  std::ofstream s(dir / "drop.toml");
+  s << "[simulation]\ndt = 1e-6\nduration = " << duration << "\noutput_interval = 0.001\n"
+       "gravity = [0.0, 0.0, -9.81]\nthreads = 1\n\n"
+       "[[material]]\nname = \"urea\"\ndensity = 1320.0\nyoungs_modulus = 8.55e7\n"
+       "poisson_ratio = 0.25\n\n"
+       "[[interaction]]\nmaterials = [\"urea\", \"urea\"]\nrestitution = 0.11\n"
+       "static_friction = 0.37\nrolling_friction = 0.16\n\n"
+       "[[particle]]\nmaterial = \"urea\"\nradius = 1e-3\nposition = [0.0, 0.0, 1.05e-3]\n\n"
+       "[[wall]]\ntype = \"plane\"\nname = \"floor\"\nmaterial = \"urea\"\n"
+       "point = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n";
+}
+
+TEST(CheckpointResume, RefusedSimulateResumeNamesTheChangedSceneFileWithBothDigests) {
+  const fs::path dir = bpm::testing::FreshDir("cmd_checkpoint_", "simulate_fields");
+  WriteDropScene(dir, 0.002);
+  std::string out;
+  ASSERT_EQ(bpm::testing::RunBpmcal("simulate " + (dir / "drop.toml").string() + " --out " +
+                                        (dir / "run").string() + " --checkpoint-every 500",
+                                    dir, &out),
+            0)
+      << out;
+  const std::string made = bpm::Sha256File(dir / "drop.toml");
+  WriteDropScene(dir, 0.003);  // one input changed: the scene's duration
+  const std::string now = bpm::Sha256File(dir / "drop.toml");
+  ASSERT_NE(made, now);
+  EXPECT_EQ(bpm::testing::RunBpmcal("simulate " + (dir / "drop.toml").string() + " --out " +
+                                        (dir / "run2").string() + " --resume " +
+                                        (dir / "run" / "checkpoint").string(),
+                                    dir, &out),
+            2);
+  EXPECT_NE(out.find("it differs in inputs (checkpoint [\"" + made + "\"], this run [\"" + now +
+                     "\"])"),
+            std::string::npos)
+      << out;
+}
+
+TEST(CheckpointResume, RefusedCompressResumeNamesTheChangedOptionWithBothValues) {
+  const fs::path dir = bpm::testing::FreshDir("cmd_checkpoint_", "compress_fields");
+  CopyBlock(dir);
+  const std::string args =
+      "compress --block " + (dir / "block.h5").string() +
+      " --method accelerated --max-displacement 0.1 --threads 1 --out " + (dir / "out").string() +
+      " --checkpoint-every 1000 --speed-factor ";
+  std::string out;
+  ASSERT_EQ(bpm::testing::RunBpmcal(args + "200", dir, &out), 0) << out;
+  EXPECT_EQ(bpm::testing::RunBpmcal(
+                args + "300 --resume " + (dir / "out" / "checkpoint").string(), dir, &out),
+            2);
+  EXPECT_NE(out.find("it differs in speed_factor (checkpoint 200.0, this run 300.0)"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("block ("), std::string::npos) << out;  // equal inputs are not listed
 }
 
 }  // namespace
