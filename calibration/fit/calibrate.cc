@@ -338,6 +338,13 @@ void ApplyStagedErrors(const StagedFitResult& st, const CalibrationOptions& o,
       fp.suggestion = "fix disk_radius at a measured or published value (it is kept) and read "
                       "normal_stiffness_per_area with it";
     }
+    const std::size_t k2 = index_in(st.stage2, fp.param);
+    if (k2 < st.strength_at_bound.size() && !st.strength_at_bound[k2].empty()) {
+      fp.reason = st.strength_at_bound[k2];
+      fp.suggestion = std::string("widen the bounds of ") + Name(fp.param) +
+                      " if a value beyond them is physical, or free the parameter that the "
+                      "misfit comes from (disk_radius, a stiffness) or fix this one";
+    }
     fp.std_error = fp.value * fp.relative_error;
   }
   s->correlation = corr;

@@ -64,6 +64,9 @@ struct StagedFitResult {
   Eigen::MatrixXd strength_cov;                // stage2 x stage2, in ln p
   Eigen::MatrixXd strength_sensitivity;        // tests x stage2: d ln P_t / d ln p at the root
   Eigen::VectorXd strength_test_sd;            // per test: sd of g_t (roughness and noise)
+  // Per stage2 parameter: why the strength stage left it at a bound of the fit (the root lies
+  // beyond it), or empty; a non-empty one is reported as not determined.
+  std::vector<std::string> strength_at_bound;
   int evaluations = 0, failed = 0;
   std::vector<std::string> notes;
 };

@@ -52,12 +52,9 @@ double StrengthStageEnd(const MeasuredStrength& m, const StagedFitResult& r, int
 // is recorded: theta and its g (NaN rows where a simulation failed).
 class StrengthStage {
  public:
-  StrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, const Block& block,
+  StrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, const StrengthEquation& g,
                 const CalibrationProgress& progress, StagedFitResult* r)
-      : o_(o), m_(m), block_(block), progress_(progress), r_(r) {
-    for (std::size_t t = 0; t < m.groups.tests.size(); ++t)
-      t_end_.push_back(StrengthStageEnd(m, *r, static_cast<int>(t)));
-  }
+      : o_(o), m_(m), g_(g), progress_(progress), r_(r) {}
 
   int tests() const { return static_cast<int>(m_.groups.tests.size()); }
 
@@ -98,29 +95,7 @@ class StrengthStage {
   std::vector<Eigen::VectorXd> points, values;  // successful evaluations: theta, g per test
 
  private:
-  double G(const Eigen::VectorXd& theta, int test) const {
-    const int window = std::max(1, o_.peak_window);
-    CompressionOptions co = o_.compression;
-    co.threads = 1;
-    co.test = m_.groups.tests[test];
-    co.max_displacement = t_end_[test] * co.platen_speed * 1.02 + 2.0 * co.sample_displacement;
-    const CompressionResult res = RunCompression(block_, ParamsAt(theta), co);
-    double sum = 0.0;
-    int n = 0;
-    for (std::size_t c = 0; c < m_.curves.size(); ++c) {
-      if (m_.groups.of_curve[c] != test) continue;
-      std::vector<double> grid;
-      for (double t : m_.curves[c].time_s)
-        if (t <= t_end_[test]) grid.push_back(t);
-      const ForceCurve s = ResampleCurve(ForceCurve{"", res.time_s, {}, res.force_N, ""}, grid);
-      std::vector<double> f;
-      for (double x : s.force_N)
-        if (std::isfinite(x)) f.push_back(x);
-      sum += std::log(FindStrengthFeature(f, window, o_.fracture_drop).force / m_.peak[c]);
-      ++n;
-    }
-    return sum / n;
-  }
+  double G(const Eigen::VectorXd& theta, int test) const { return g_(ParamsAt(theta), test); }
 
   void Record(const Eigen::VectorXd& theta, const Eigen::VectorXd& g, const std::string& error) {
     ++r_->evaluations;
@@ -153,11 +128,58 @@ class StrengthStage {
 
   const CalibrationOptions& o_;
   const MeasuredStrength& m_;
-  const Block& block_;
+  const StrengthEquation& g_;
   const CalibrationProgress& progress_;
   StagedFitResult* r_;
-  std::vector<double> t_end_;
 };
+
+// g_t by simulation: test t's compression at `at`, to its StrengthStageEnd, resampled on each of
+// its measured curves' times; P on the same moving average as the measured P.
+StrengthEquation SimulatedEquation(const CalibrationOptions& o, const MeasuredStrength& m,
+                                   const Block& block, const StagedFitResult& r) {
+  std::vector<double> t_end;
+  for (std::size_t t = 0; t < m.groups.tests.size(); ++t)
+    t_end.push_back(StrengthStageEnd(m, r, static_cast<int>(t)));
+  return [&o, &m, &block, t_end](const BondParameters& at, int test) {
+    const int window = std::max(1, o.peak_window);
+    CompressionOptions co = o.compression;
+    co.threads = 1;
+    co.test = m.groups.tests[test];
+    co.max_displacement = t_end[test] * co.platen_speed * 1.02 + 2.0 * co.sample_displacement;
+    const CompressionResult res = RunCompression(block, at, co);
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t c = 0; c < m.curves.size(); ++c) {
+      if (m.groups.of_curve[c] != test) continue;
+      std::vector<double> grid;
+      for (double t : m.curves[c].time_s)
+        if (t <= t_end[test]) grid.push_back(t);
+      const ForceCurve s = ResampleCurve(ForceCurve{"", res.time_s, {}, res.force_N, ""}, grid);
+      std::vector<double> f;
+      for (double x : s.force_N)
+        if (std::isfinite(x)) f.push_back(x);
+      sum += std::log(FindStrengthFeature(f, window, o.fracture_drop).force / m.peak[c]);
+      ++n;
+    }
+    return sum / n;
+  };
+}
+
+// The fit's bounds of the stage2 parameters in theta = ln(p / p_start).
+struct StrengthBox {
+  Eigen::VectorXd lo, hi;
+};
+StrengthBox BoxOf(const CalibrationOptions& o, const std::vector<BondParam>& stage2) {
+  const int d = static_cast<int>(stage2.size());
+  StrengthBox box{Eigen::VectorXd(d), Eigen::VectorXd(d)};
+  for (int k = 0; k < d; ++k) {
+    const BondParam p = stage2[k];
+    const ParamBounds bd = o.bounds.empty() ? DefaultBounds(p) : o.bounds[static_cast<int>(p)];
+    box.lo[k] = std::log(bd.lower / Get(o.start, p));
+    box.hi[k] = std::log(bd.upper / Get(o.start, p));
+  }
+  return box;
+}
 
 // The recorded points nearest `guess` (infinity norm): those within `reach`, at least `least`.
 std::vector<int> NearPoints(const StrengthStage& st, const Eigen::VectorXd& guess, double reach,
@@ -196,20 +218,23 @@ AffineModel FitAffine(const StrengthStage& st, const std::vector<int>& use) {
 }
 
 // Independent factors: Gauss-Newton on the local affine models, 1 + k points per round.
-Eigen::VectorXd FindIndependentRoot(const CalibrationOptions& o, StrengthStage* st,
-                                    StagedFitResult* r, AffineModel* model) {
+Eigen::VectorXd FindIndependentRoot(const CalibrationOptions& o, const StrengthBox& box,
+                                    StrengthStage* st, StagedFitResult* r, AffineModel* model) {
   const int d = static_cast<int>(r->stage2.size());
   st->Evaluate({Eigen::VectorXd::Zero(d)});
   if (st->points.empty())
     ThrowSimulation("calibration: the simulation at the start point failed: " + r->notes.back());
   // Round 0's estimate: every test's P proportional to the strengths, one common factor.
-  Eigen::VectorXd guess = Eigen::VectorXd::Constant(d, -st->values[0].mean());
+  Eigen::VectorXd guess =
+      Eigen::VectorXd::Constant(d, -st->values[0].mean()).cwiseMax(box.lo).cwiseMin(box.hi);
   double half = 0.1;
   for (int round = 0; round < 2 * o.strength_rounds; ++round) {
     std::vector<Eigen::VectorXd> pts{guess};
     for (int j = 0; j < d; ++j) {
       Eigen::VectorXd t = guess;
-      t[j] += guess[j] > 0 ? -half : half;
+      // Towards the start, or inwards where that would leave the box.
+      const double dj = guess[j] > 0 ? -half : half;
+      t[j] += (t[j] + dj > box.hi[j] || t[j] + dj < box.lo[j]) ? -dj : dj;
       pts.push_back(t);
     }
     st->Evaluate(pts);
@@ -228,6 +253,8 @@ Eigen::VectorXd FindIndependentRoot(const CalibrationOptions& o, StrengthStage* 
         step[j] = -0.2;  // no test fails by this criterion: lower the strength until one does
     const double longest = step.cwiseAbs().maxCoeff();
     if (longest > 0.7) step *= 0.7 / longest;
+    // Not past the bounds: a root beyond them stops there (reported as at its bound).
+    step = (guess + step).cwiseMax(box.lo).cwiseMin(box.hi) - guess;
     const bool converged = (B * step).cwiseAbs().maxCoeff() < o.strength_tolerance;
     guess += step;
     half = std::max(0.02, 0.5 * half);
@@ -237,19 +264,20 @@ Eigen::VectorXd FindIndependentRoot(const CalibrationOptions& o, StrengthStage* 
 }
 
 // Common factor: the root of the mean of the g_t by lines, two points per round.
-double FindCommonRoot(const CalibrationOptions& o, StrengthStage* st, StagedFitResult* r,
-                      double* half_out) {
+double FindCommonRoot(const CalibrationOptions& o, double lo, double hi, StrengthStage* st,
+                      StagedFitResult* r, double* half_out) {
   // Round 0: the start and a point where a proportional law (P ~ strength) puts the root.
   st->Evaluate({Eigen::VectorXd::Zero(1)});
   if (r->strength_theta.empty())
     ThrowSimulation("calibration: the simulation at the start point failed: " + r->notes.back());
-  double guess = -r->strength_g[0];
+  double guess = std::clamp(-r->strength_g[0], lo, hi);
   double half = 0.1;  // spacing of the second point of a round; halves each round to 0.02
   for (int round = 0; round < o.strength_rounds; ++round) {
     // Two points per round (they run side by side): the current root estimate and a second one
     // `half` away towards the start, which keeps the line's slope well determined.
-    st->Evaluate({Eigen::VectorXd::Constant(1, guess),
-                  Eigen::VectorXd::Constant(1, guess + (guess > 0 ? -half : half))});
+    double second = guess + (guess > 0 ? -half : half);
+    if (second > hi || second < lo) second = 2.0 * guess - second;  // inwards at a bound
+    st->Evaluate({Eigen::VectorXd::Constant(1, guess), Eigen::VectorXd::Constant(1, second)});
     // Line through the points within 2 half-widths of the estimate (at least the 3 nearest):
     // far points see another part of the curve (e.g. a fracture past the simulated end).
     std::vector<double> x, y;
@@ -260,7 +288,7 @@ double FindCommonRoot(const CalibrationOptions& o, StrengthStage* st, StagedFitR
       b = 1.0;  // no usable slope: assume the proportional law through the nearest point
       a = y.front() - b * x.front();
     }
-    const double next = -a / b;
+    const double next = std::clamp(-a / b, lo, hi);  // a root beyond the bounds stops there
     r->strength_slope = b;
     r->roughness = sd;
     r->strength_points = static_cast<int>(x.size());
@@ -288,11 +316,62 @@ Eigen::MatrixXd RootCovariance(const Eigen::MatrixXd& B, const Eigen::VectorXd& 
   return cov;
 }
 
+// r->strength_at_bound at the root `factors` (per stage2 parameter, in ln p / p_start): why each
+// parameter that a bound stopped is not determined; empty strings for the others. With a common
+// factor, the parameter whose own bound is the tightest stops the others too.
+void ReportBounds(const CalibrationOptions& o, const StrengthStage& st, const StrengthBox& box,
+                  const Eigen::VectorXd& factors, bool common, StagedFitResult* r) {
+  const int d = static_cast<int>(r->stage2.size());
+  r->strength_at_bound.assign(d, "");
+  // How far the simulated P still is from the measured at the bound (the nearest point).
+  double off = NAN;
+  if (!st.points.empty()) {
+    const Eigen::VectorXd at = common ? Eigen::VectorXd::Constant(1, factors[0]) : factors;
+    const std::vector<int> near = NearPoints(st, at, 0.0, 1);
+    off = 100.0 * (std::exp(st.values[near[0]].mean()) - 1.0);
+  }
+  const double lo = box.lo.maxCoeff(), hi = box.hi.minCoeff();
+  for (int k = 0; k < d; ++k) {
+    const double x = factors[k];
+    const bool at_lo = common ? x <= lo + 1e-12 : x <= box.lo[k] + 1e-12;
+    const bool at_hi = common ? x >= hi - 1e-12 : x >= box.hi[k] - 1e-12;
+    if (!at_lo && !at_hi) continue;
+    const BondParam p = r->stage2[k];
+    const ParamBounds bd = o.bounds.empty() ? DefaultBounds(p) : o.bounds[static_cast<int>(p)];
+    std::ostringstream why;
+    why.precision(3);
+    const char* side = at_lo ? "lower" : "upper";
+    const bool own = !common || (at_lo ? box.lo[k] >= lo - 1e-12 : box.hi[k] <= hi + 1e-12);
+    if (own) {
+      why << "at its " << side << " bound (" << (at_lo ? bd.lower : bd.upper) << " " << Unit(p)
+          << "): the first fracture asks for a " << (at_lo ? "lower" : "higher")
+          << " value than the fit's bounds allow";
+    } else {
+      int q = 0;  // the parameter whose bound stopped the common factor
+      for (int j = 0; j < d; ++j)
+        if (at_lo ? box.lo[j] >= lo - 1e-12 : box.hi[j] <= hi + 1e-12) q = j;
+      why << "fitted as one factor with " << Name(r->stage2[q]) << ", which is at its " << side
+          << " bound: the factor stopped there";
+    }
+    if (std::isfinite(off)) why << " (simulated P there " << (off >= 0 ? "+" : "") << off
+                               << " % off the measured)";
+    r->strength_at_bound[k] = why.str();
+    r->notes.push_back("staged fit: " + std::string(Name(p)) + " " + why.str());
+  }
+}
+
 }  // namespace
 
 void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, const Block& block,
                       const CalibrationProgress& progress, StagedFitResult* r) {
-  StrengthStage st(o, m, block, progress, r);
+  RunStrengthStage(o, m, SimulatedEquation(o, m, block, *r), progress, r);
+}
+
+void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m,
+                      const StrengthEquation& g, const CalibrationProgress& progress,
+                      StagedFitResult* r) {
+  StrengthStage st(o, m, g, progress, r);
+  const StrengthBox box = BoxOf(o, r->stage2);
   const int nt = st.tests(), d = static_cast<int>(r->stage2.size());
   r->tests = m.groups.tests;
   r->independent_strengths = d >= 2 && nt >= d;
@@ -301,7 +380,7 @@ void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, co
   Eigen::VectorXd theta;
   AffineModel model;
   if (r->independent_strengths) {
-    theta = FindIndependentRoot(o, &st, r, &model);
+    theta = FindIndependentRoot(o, box, &st, r, &model);
     const double n = static_cast<double>(NearPoints(st, theta, 0.04, d + 2).size());
     r->strength_sensitivity = model.B;
     r->strength_test_sd = (model.sd.array().square() * (1.0 + 1.0 / n) + noise_var.array()).sqrt();
@@ -311,7 +390,7 @@ void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, co
     r->strength_log_error = std::sqrt(r->strength_cov.diagonal().maxCoeff());
   } else {
     double half = 0.02;
-    const double root = FindCommonRoot(o, &st, r, &half);
+    const double root = FindCommonRoot(o, box.lo.maxCoeff(), box.hi.minCoeff(), &st, r, &half);
     theta = Eigen::VectorXd::Constant(1, root);
     // Error of the root: the line's scatter (model roughness) over the points used plus the
     // noise of the measured peaks (of the mean of the tests' g), both in ln P, over the slope.
@@ -329,6 +408,7 @@ void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, co
     r->strength_sensitivity = model.B * Eigen::RowVectorXd::Ones(d);
     r->strength_test_sd = (model.sd.array().square() + noise_var.array()).sqrt();
   }
+  ReportBounds(o, st, box, r->strength_log_factors, !r->independent_strengths, r);
   r->fitted = st.ParamsAt(theta);
 }
 

@@ -8,11 +8,17 @@
 //    strength). A strength that no test sees at the estimate (every failure by the other
 //    criterion) is lowered until one does: a criterion that no bond reaches says only that the
 //    strength lies above it.
+// Bounds: every factor stays inside the fit's bounds of its parameter (CalibrationOptions::bounds,
+// DefaultBounds when empty; the common factor inside the tightest of its parameters'). A root
+// beyond them is not searched for: the factor stops at the bound, and the parameter(s) whose
+// bound stopped it are reported at that bound (StagedFitResult::strength_at_bound) and are not
+// determined. The elastic stage's Levenberg-Marquardt keeps its own box (calibrate.cc).
 // Error bars: cov(theta) = (B^T W B)^+ with B the tests' sensitivities d g_t / d theta at the
 // root and W = diag(1 / var_t), var_t = roughness_t^2 (1 + 1/n) + noise_t^2: the scatter of the
 // rough model about the local fit and the measured P's noise.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "calibration/fit/staged_fit.h"
@@ -31,5 +37,14 @@ struct MeasuredStrength {
 // fields of *r.
 void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m, const Block& block,
                       const CalibrationProgress& progress, StagedFitResult* r);
+
+// g_t at the bond parameters `at`: mean over test t's curves of ln(P_sim / P_meas). The overload
+// above simulates it; tests pass a stub to check the search itself.
+using StrengthEquation = std::function<double(const BondParameters& at, int test)>;
+
+// The same search on a given g (m.groups.tests and m.noise are read, m.curves and m.peak not).
+void RunStrengthStage(const CalibrationOptions& o, const MeasuredStrength& m,
+                      const StrengthEquation& g, const CalibrationProgress& progress,
+                      StagedFitResult* r);
 
 }  // namespace bpm
