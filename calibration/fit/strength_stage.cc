@@ -353,8 +353,8 @@ void ReportBounds(const CalibrationOptions& o, const StrengthStage& st, const St
       why << "fitted as one factor with " << Name(r->stage2[q]) << ", which is at its " << side
           << " bound: the factor stopped there";
     }
-    if (std::isfinite(off)) why << " (simulated P there " << (off >= 0 ? "+" : "") << off
-                               << " % off the measured)";
+    if (std::isfinite(off))
+      why << " (simulated P there " << (off >= 0 ? "+" : "") << off << " % off the measured)";
     r->strength_at_bound[k] = why.str();
     r->notes.push_back("staged fit: " + std::string(Name(p)) + " " + why.str());
   }
