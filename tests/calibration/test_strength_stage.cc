@@ -56,7 +56,8 @@ TEST(StrengthStage, ACommonFactorStopsAtTheLowerBoundAndSaysSo) {
   const CalibrationOptions o = Table1Start();
   StagedFitResult r = Stage(o, {BondParam::kCriticalNormal});
   RunStrengthStage(o, Tests(1), SigmaRoot(0.03), {}, &r);  // the 3e-7 factor of the blind case
-  EXPECT_DOUBLE_EQ(r.fitted.critical_normal_stress, DefaultBounds(BondParam::kCriticalNormal).lower);
+  EXPECT_DOUBLE_EQ(r.fitted.critical_normal_stress,
+                   DefaultBounds(BondParam::kCriticalNormal).lower);
   ASSERT_EQ(r.strength_at_bound.size(), 1u);
   EXPECT_NE(r.strength_at_bound[0].find("at its lower bound"), std::string::npos)
       << r.strength_at_bound[0];
@@ -89,7 +90,8 @@ TEST(StrengthStage, IndependentFactorsStopAtTheUpperBoundOfTheOneBeyondIt) {
   };
   RunStrengthStage(o, Tests(2), g, {}, &r);
   ASSERT_TRUE(r.independent_strengths);
-  EXPECT_LE(r.fitted.critical_shear_stress, DefaultBounds(BondParam::kCriticalShear).upper * (1 + 1e-12));
+  EXPECT_LE(r.fitted.critical_shear_stress,
+            DefaultBounds(BondParam::kCriticalShear).upper * (1 + 1e-12));
   EXPECT_GE(r.fitted.critical_normal_stress, DefaultBounds(BondParam::kCriticalNormal).lower);
   ASSERT_EQ(r.strength_at_bound.size(), 2u);
   EXPECT_NE(r.strength_at_bound[1].find("at its upper bound"), std::string::npos)
