@@ -7,7 +7,10 @@
 
 #include <cmath>
 
+#include "calibration/block/block.h"
+#include "calibration/fit/calibrate.h"
 #include "calibration/fit/strength_stage.h"
+#include "calibration/instrument/instrument_reader.h"
 #include "paper/defaults.h"
 
 namespace bpm {
@@ -97,6 +100,31 @@ TEST(StrengthStage, IndependentFactorsStopAtTheUpperBoundOfTheOneBeyondIt) {
   EXPECT_NE(r.strength_at_bound[1].find("at its upper bound"), std::string::npos)
       << r.strength_at_bound[1];
   EXPECT_TRUE(r.strength_at_bound[0].empty()) << r.strength_at_bound[0];
+}
+
+// The smallest real case, through calibrate's report: sigma_c alone on the shipped synthetic curve
+// (made at 1e5 Pa) with its bounds narrowed to 4e4-6e4 Pa: the fit stops at 6e4 and says that it
+// is at its upper bound, not determined.
+TEST(StrengthStage, CalibrateReportsAStrengthAtItsBoundAsNotDetermined) {
+  CalibrationOptions o;
+  o.fit = {BondParam::kCriticalNormal};
+  o.start = paper::Table1Bonds();
+  o.start.critical_normal_stress = 5.0e4;
+  for (BondParam p : kAllBondParams) o.bounds.push_back(DefaultBounds(p));
+  o.bounds[static_cast<int>(BondParam::kCriticalNormal)] = {4.0e4, 6.0e4};
+  o.compression.method = CompressionMethod::kAccelerated;
+  o.compression.speed_factor = 1200;  // as the shipped curve was made
+  o.profiles = false;
+  const ForceCurve c = ReadInstrumentFile(std::string(BPMCAL_SOURCE_DIR) +
+                                          "/experiments_data/synthetic_table1_taxt.txt")
+                           .curves.at(0);
+  const Block block =
+      LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
+  const CalibrationSummary s = Calibrate(o, {c}, block);
+  ASSERT_EQ(s.parameters.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.fitted.critical_normal_stress, 6.0e4) << s.FullReport();
+  EXPECT_FALSE(s.parameters[0].determined) << s.FullReport();
+  EXPECT_NE(s.parameters[0].reason.find("at its upper bound"), std::string::npos) << s.FullReport();
 }
 
 }  // namespace
