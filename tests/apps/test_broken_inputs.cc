@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../support/cli_runner.h"
+#include "../support/file_text.h"
 
 namespace {
 
@@ -109,10 +110,7 @@ INSTANTIATE_TEST_SUITE_P(ExpectedTsv, BrokenInput, ::testing::ValuesIn(LoadCases
                            return TestName(info.param);
                          });
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using bpm::testing::ReadAll;
 
 TEST(BrokenCorpus, HasAtLeastThirtyCasesAndEveryFileIsListedOrNamedByOne) {
   const auto cases = LoadCases();
@@ -122,7 +120,7 @@ TEST(BrokenCorpus, HasAtLeastThirtyCasesAndEveryFileIsListedOrNamedByOne) {
   for (const auto& c : cases) {
     listed.insert(c.file);
     if (!fs::is_directory(kBroken / c.file))  // a folder given where a file belongs is a case too
-      named += Slurp(kBroken / c.file);
+      named += ReadAll(kBroken / c.file);
   }
   for (const auto& e : fs::recursive_directory_iterator(kBroken)) {
     if (!e.is_regular_file() || e.path().filename() == "expected.tsv") continue;

@@ -9,17 +9,14 @@
 #include <string>
 
 #include "../support/cli_runner.h"
+#include "../support/file_text.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using bpm::testing::FreshDir;
+using bpm::testing::ReadAll;
 using bpm::testing::RunBpmcal;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 std::string Args(const fs::path& out) {
   const std::string src = BPMCAL_SOURCE_DIR;
@@ -39,9 +36,9 @@ TEST(CalibrateCli, TwoMpiRanksGiveTheSameFitAsOneProcess) {
       << log;
   EXPECT_NE(log.find("on 2 MPI ranks"), std::string::npos) << log;
   // calibrated.toml holds the values, their standard errors, cost and evaluation count.
-  const std::string one = Slurp(dir / "one" / "calibrated.toml");
+  const std::string one = ReadAll(dir / "one" / "calibrated.toml");
   ASSERT_FALSE(one.empty());
-  EXPECT_EQ(one, Slurp(dir / "two" / "calibrated.toml"));
+  EXPECT_EQ(one, ReadAll(dir / "two" / "calibrated.toml"));
   EXPECT_NE(one.find("normal_stiffness_per_area ="), std::string::npos) << one;
 }
 

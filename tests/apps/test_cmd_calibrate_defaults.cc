@@ -14,17 +14,14 @@
 #include <string>
 
 #include "../support/cli_runner.h"
+#include "../support/file_text.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using bpm::testing::FreshDir;
+using bpm::testing::ReadAll;
 using bpm::testing::RunBpmcal;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 int Count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -74,11 +71,11 @@ TEST(CalibrateDefaults, FitsWhatTheDataDetermineReportsTheRestFixedAndEndsWithAV
   // Progress with the share done and the time left.
   EXPECT_NE(out.find("calibrate:  "), std::string::npos) << out;
   EXPECT_NE(out.find(" left)"), std::string::npos) << out;
-  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "cal" / "report.json"));
+  const nlohmann::json j = nlohmann::json::parse(ReadAll(dir / "cal" / "report.json"));
   EXPECT_EQ(j["fixed"], nlohmann::json({"shear_stiffness_per_area", "critical_shear_stress",
                                         "disk_radius"}));
   EXPECT_EQ(j["verdict"].get<std::string>(), LastLine(out));
-  EXPECT_NE(Slurp(dir / "cal" / "calibrated.toml")
+  EXPECT_NE(ReadAll(dir / "cal" / "calibrated.toml")
                 .find("fixed = [\"shear_stiffness_per_area\", \"critical_shear_stress\", "
                       "\"disk_radius\"]"),
             std::string::npos);

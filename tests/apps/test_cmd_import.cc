@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "util/run_folder_lock.h"
+#include "../support/file_text.h"
 
 namespace {
 
@@ -27,12 +28,7 @@ fs::path Sample(const std::string& name) {
   return fs::path(BPMCAL_SOURCE_DIR) / "tests" / "data" / "instrument" / name;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bpm::testing::ReadAll;
 
 struct RunResult {
   int exit_code;
@@ -44,7 +40,7 @@ RunResult Import(const std::string& args, const std::string& tag) {
   const std::string cmd =
       std::string("\"") + BPMCAL_BINARY + "\" import " + args + " > \"" + log.string() + "\" 2>&1";
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(log)};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadAll(log)};
 }
 
 // Quoted for the shell (built with += : GCC 12 warns a false -Wrestrict on "\"" + string).
@@ -74,10 +70,10 @@ TEST(CmdImport, GoodMultiTestExportWritesTheFolder) {
   for (const char* f :
        {"curves.csv", "import.json", "curves.svg", "Block_A.csv", "Block_B.csv", "Block_C.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  const std::string csv = Slurp(out / "curves.csv");
+  const std::string csv = ReadAll(out / "curves.csv");
   EXPECT_EQ(csv.rfind("test,time_s,displacement_m,force_N\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 12 + 9 + 6);
-  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const auto j = nlohmann::json::parse(ReadAll(out / "import.json"));
   EXPECT_EQ(j["format"], "taxt");
   EXPECT_EQ(j["test_count"], 3);
   EXPECT_EQ(j["rows"], 27);
@@ -87,7 +83,7 @@ TEST(CmdImport, GoodMultiTestExportWritesTheFolder) {
   EXPECT_GT(j["tests"][0]["peak"]["force_N"].get<double>(), 0.0);
   EXPECT_EQ(j["tests"][0]["units_in_file"]["force"], "N");
   EXPECT_TRUE(j.contains("manifest"));
-  const std::string svg = Slurp(out / "curves.svg");
+  const std::string svg = ReadAll(out / "curves.svg");
   for (const char* name : {">Block A</text>", ">Block B</text>", ">Block C</text>"})
     EXPECT_NE(svg.find(name), std::string::npos) << name;
 }
@@ -99,7 +95,7 @@ TEST(CmdImport, BluehillExportIsFlippedAndSaysSo) {
       Import(Q(Sample("bluehill2_compression.csv")) + " --out " + Q(out), "bluehill");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("tension positive"), std::string::npos) << r.output;
-  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const auto j = nlohmann::json::parse(ReadAll(out / "import.json"));
   EXPECT_EQ(j["sign_flipped"], true);
   EXPECT_EQ(j["format"], "bluehill-2/3");
 }
@@ -124,7 +120,7 @@ TEST(CmdImport, MissingUnitNeedsTheOption) {
                                     " --force-unit g --distance-unit mm --time-unit s",
                                 "no_units_good");
   EXPECT_EQ(good.exit_code, 0) << good.output;
-  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const auto j = nlohmann::json::parse(ReadAll(out / "import.json"));
   EXPECT_EQ(j["tests"][0]["units_in_file"]["from"], "options");
 }
 
@@ -164,7 +160,7 @@ TEST(CmdImport, OutputPathThatIsAFileExitsTwoSaysSoAndKeepsIt) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("a_file: is a regular file; expected a folder"), std::string::npos)
       << r.output;
-  EXPECT_EQ(Slurp(out), "keep me");
+  EXPECT_EQ(ReadAll(out), "keep me");
 }
 
 TEST(CmdImport, DirectoryGivenAsTheExportIsNamedADirectory) {
@@ -194,7 +190,7 @@ TEST(CmdImport, Windows1252MetadataIsImportedWithOneWarning) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("decoded as Windows-1252"), std::string::npos) << r.output;
-  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const auto j = nlohmann::json::parse(ReadAll(out / "import.json"));
   EXPECT_EQ(j["header_lines"][1], "Temperature: 25 \u00B0C");
   EXPECT_EQ(j["windows1252_lines"], nlohmann::json::array({2, 3}));
   EXPECT_EQ(j["warnings"].size(), 1u);
@@ -219,9 +215,9 @@ TEST(CmdImport, BluehillTestIsNamedAfterItsSampleId) {
       Import(Q(Sample("bluehill_universal_quoted.csv")) + " --out " + Q(out), "sample_id");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "Block_4.csv")) << r.output;
-  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const auto j = nlohmann::json::parse(ReadAll(out / "import.json"));
   EXPECT_EQ(j["tests"][0]["name"], "Block 4");
-  EXPECT_EQ(Slurp(out / "curves.csv").find("bluehill_universal_quoted"), std::string::npos);
+  EXPECT_EQ(ReadAll(out / "curves.csv").find("bluehill_universal_quoted"), std::string::npos);
 }
 
 TEST(CmdImport, ImportJsonRecordsTheCommandLineAsGiven) {
@@ -230,7 +226,7 @@ TEST(CmdImport, ImportJsonRecordsTheCommandLineAsGiven) {
   const RunResult r = Import(
       Q(Sample("taxt_single_block_tab.txt")) + " --out " + Q(out) + " --sign keep", "command_line");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(Slurp(out / "import.json"));
+  const auto j = nlohmann::json::parse(ReadAll(out / "import.json"));
   const std::vector<std::string> expected = {
       "bpmcal", "import", Sample("taxt_single_block_tab.txt").string(), "--out", out.string(),
       "--sign", "keep"};
@@ -249,7 +245,7 @@ TEST(CmdImport, FolderInUseByAnotherRunIsRefusedAndLeftAlone) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("is in use by another bpmcal run"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
-    EXPECT_EQ(Slurp(out / "curves.csv"), "the other run's");
+    EXPECT_EQ(ReadAll(out / "curves.csv"), "the other run's");
     EXPECT_FALSE(fs::exists(out / "import.json"));
   }
   const RunResult after =

@@ -24,6 +24,7 @@
 #endif
 
 #include "../support/cli_runner.h"
+#include "../support/file_text.h"
 
 namespace bpm::testing {
 namespace {
@@ -170,10 +171,7 @@ fs::path ShortCurve(const fs::path& dir) {
   return path;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using bpm::testing::ReadAll;
 
 TEST_F(ReportInBrowser, CalibrationReportRendersToANonBlankPage) {
   const fs::path curve = ShortCurve(dir_), out_dir = dir_ / "cal <&>";
@@ -186,7 +184,7 @@ TEST_F(ReportInBrowser, CalibrationReportRendersToANonBlankPage) {
                                  Quoted(out_dir),
                              dir_, &out);
   ASSERT_TRUE(code == 0 || code == 1) << out;
-  const std::string html = Slurp(out_dir / "report.html");
+  const std::string html = ReadAll(out_dir / "report.html");
   // calibrate passes its command line: recorded, shell-quoted, escaped.
   EXPECT_NE(html.find("bpmcal calibrate --data &apos;" + dir_.string() +
                       "/short &lt;&amp;&gt; taxt.txt&apos;"),

@@ -14,6 +14,7 @@
 #include "bond_model/geometry/mesh_tools.h"
 #include "bond_model/geometry/stl.h"
 #include "util/error.h"
+#include "../support/file_text.h"
 
 namespace bpm {
 namespace {
@@ -39,12 +40,7 @@ TriMesh Cube(double a) {
   return m;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bpm::testing::ReadAll;
 
 // The message of the bpm::Error kInput that parsing `bytes` throws ("" if none is thrown).
 std::string InputError(const std::string& bytes, StlReadOptions options = {}) {
@@ -61,7 +57,7 @@ std::string InputError(const std::string& bytes, StlReadOptions options = {}) {
 std::string BinaryCubeBytes(const std::string& header = "test") {
   const fs::path p = TmpDir() / "cube_bytes.stl";
   WriteStlBinary(p, Cube(1.0), {.scale = 1.0, .header = header});
-  return Slurp(p);
+  return ReadAll(p);
 }
 
 // Overwrites float `index` (0 = first normal component) of facet `t` in binary STL bytes.
@@ -83,7 +79,7 @@ const char* kAsciiTriangle =
 TEST(Stl, AsciiRoundTripInMillimetresGivesTheSameCubeInMetres) {
   const fs::path p = TmpDir() / "cube_ascii.stl";
   WriteStlAscii(p, Cube(0.02), {.scale = 1e3, .header = "cube mm"});
-  EXPECT_EQ(Slurp(p).rfind("solid cube_mm\n", 0), 0u);
+  EXPECT_EQ(ReadAll(p).rfind("solid cube_mm\n", 0), 0u);
   StlReadSummary summary;
   const TriMesh m = ReadStl(p, {.scale = 1e-3}, &summary);
   EXPECT_EQ(summary.format, StlFormat::kAscii);

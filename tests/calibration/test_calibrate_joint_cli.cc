@@ -10,17 +10,14 @@
 #include <string>
 
 #include "../support/cli_runner.h"
+#include "../support/file_text.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using bpm::testing::FreshDir;
+using bpm::testing::ReadAll;
 using bpm::testing::RunBpmcal;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // The shipped SYNTHETIC uniaxial and punch curves; sigma_c alone (a common factor from both
 // tests' first fractures) keeps the run to a few seconds.
@@ -36,7 +33,7 @@ TEST(CalibrateCli, AJointFitRecordsEachCurvesTestAndFixtureAndTheInformationByTe
   const fs::path dir = FreshDir("calibrate_joint_", "report");
   std::string log;
   ASSERT_EQ(RunBpmcal(JointArgs(dir / "out"), dir, &log), 0) << log;
-  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "out" / "report.json"));
+  const nlohmann::json j = nlohmann::json::parse(ReadAll(dir / "out" / "report.json"));
   ASSERT_EQ(j["curves"].size(), 2u) << j.dump(2);
   EXPECT_EQ(j["curves"][0]["test"], "uniaxial");
   EXPECT_EQ(j["curves"][1]["test"], "punch");
@@ -56,9 +53,9 @@ TEST(CalibrateCli, AJointFitUnderTwoMpiRanksGivesTheOneProcessAnswer) {
   ASSERT_EQ(RunBpmcal("", JointArgs(dir / "one"), dir, &log), 0) << log;
   ASSERT_EQ(RunBpmcal(bpm::testing::kTwoMpiRanks, JointArgs(dir / "two"), dir, &log), 0) << log;
   EXPECT_NE(log.find("on 2 MPI ranks"), std::string::npos) << log;
-  const std::string one = Slurp(dir / "one" / "calibrated.toml");
+  const std::string one = ReadAll(dir / "one" / "calibrated.toml");
   ASSERT_FALSE(one.empty());
-  EXPECT_EQ(one, Slurp(dir / "two" / "calibrated.toml"));
+  EXPECT_EQ(one, ReadAll(dir / "two" / "calibrated.toml"));
 }
 
 }  // namespace

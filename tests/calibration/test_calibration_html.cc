@@ -12,6 +12,7 @@
 #include "calibration/fit/calibration_html.h"
 #include "calibration/fit/calibration_report.h"
 #include "paper/defaults.h"
+#include "../support/file_text.h"
 
 namespace bpm {
 namespace {
@@ -62,10 +63,7 @@ CalibrationSummary Summary() {
   return s;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using bpm::testing::ReadAll;
 
 std::size_t Count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -85,7 +83,7 @@ TEST(CalibrationHtml, WriteCalibrationOutputsWritesReportHtmlBesideReportJson) {
   ASSERT_TRUE(fs::is_regular_file(dir / "report.html"));
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
-  const std::string html = Slurp(dir / "report.html");
+  const std::string html = ReadAll(dir / "report.html");
   EXPECT_NE(html.find("bpmcal calibrate --data &apos;runs/a&lt;&amp;&gt;b.txt&apos; --out cal"),
             std::string::npos)
       << html;
@@ -125,7 +123,7 @@ TEST(CalibrationHtml, RefersToNoOtherFile) {
   fs::remove_all(dir);
   WriteCalibrationOutputs(dir.string(), CalibrationOptions{}, Summary(), {"a.txt"}, {"a.txt"},
                           kCommandLine);
-  const std::string html = Slurp(dir / "report.html");
+  const std::string html = ReadAll(dir / "report.html");
   EXPECT_FALSE(std::regex_search(html, std::regex(R"re(\b(src|href)\s*=)re")));
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);

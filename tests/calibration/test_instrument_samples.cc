@@ -16,6 +16,7 @@
 #include "calibration/instrument/instrument_reader.h"
 #include "calibration/instrument/instrument_writer.h"
 #include "util/error.h"
+#include "../support/file_text.h"
 
 namespace bpm {
 namespace {
@@ -26,12 +27,7 @@ fs::path Sample(const std::string& name) {
   return fs::path(BPMCAL_SOURCE_DIR) / "tests" / "data" / "instrument" / name;
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bpm::testing::ReadAll;
 
 // Synthetic uniaxial compression of a block at 5 mm/min (shape only, not a measurement):
 // no contact for the first 0.05 mm, a Hertz-like rise F = 20 N (x / 0.55 mm)^1.5 to a fracture
@@ -62,7 +58,7 @@ const char* kSynthetic = "synthetic_block_compression_taxt.txt";
 TEST(InstrumentSamples, SyntheticFileIsWhatItsGeneratorWrites) {
   const std::string text = FormatTaxtExport({SyntheticBlockCurve()});
   if (std::getenv("BPMCAL_REGENERATE")) std::ofstream(Sample(kSynthetic), std::ios::binary) << text;
-  EXPECT_EQ(Slurp(Sample(kSynthetic)), text)
+  EXPECT_EQ(ReadAll(Sample(kSynthetic)), text)
       << "regenerate with BPMCAL_REGENERATE=1 if the change is deliberate";
 }
 

@@ -9,18 +9,14 @@
 
 #include "bond_model/io/scene.h"
 #include "paper/defaults.h"
+#include "../support/file_text.h"
 
 namespace bpm {
 namespace {
 
 const std::string kDir = BPMCAL_SOURCE_DIR "/experiments_data/";
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bpm::testing::ReadAll;
 
 double Num(const toml::table& t, const char* key) {
   const auto v = t[key].value<double>();
@@ -76,13 +72,13 @@ TEST(PaperTables, MaterialsMatchTheCompiledMaterialsAndGranule) {
 }
 
 TEST(PaperTables, FilesLoadThroughTheSceneReader) {
-  std::string materials = Slurp(kDir + "materials.toml");
+  std::string materials = ReadAll(kDir + "materials.toml");
   materials = materials.substr(0, materials.find("\n[granule]") + 1);  // scenes skip [granule]
   const std::string scene =
       "[simulation]\ndt = 2e-6\nduration = 1e-3\n" + materials +
       "[[material]]\nname = \"ground\"\ndensity = 1240.0\nyoungs_modulus = 1.3e9\n"
       "poisson_ratio = 0.43\n" +
-      Slurp(kDir + "table2_interactions.toml") + Slurp(kDir + "table1_bond_parameters.toml") +
+      ReadAll(kDir + "table2_interactions.toml") + ReadAll(kDir + "table1_bond_parameters.toml") +
       "[[particle]]\nmaterial = \"urea\"\nradius = 1.1005e-3\nposition = [0.0, 0.0, 0.01]\n";
   const Scene s = LoadSceneFromString(scene, "paper_tables.toml");
   EXPECT_TRUE(s.has_bonds);

@@ -13,6 +13,7 @@
 #include "doe/analysis_html.h"
 #include "doe/report.h"
 #include "util/plot_export.h"
+#include "../support/file_text.h"
 
 namespace bpm::doe {
 namespace {
@@ -20,10 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kData = BPMCAL_SOURCE_DIR "/experiments_data/";
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using bpm::testing::ReadAll;
 
 std::size_t Count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -50,7 +48,7 @@ const fs::path& AnalysisDir() {
   return dir;
 }
 
-std::string Html() { return Slurp(AnalysisDir() / "out" / "report.html"); }
+std::string Html() { return ReadAll(AnalysisDir() / "out" / "report.html"); }
 
 TEST(AnalysisHtml, EscapesTheDataFileNameAndTheCommandLine) {
   const std::string html = Html();

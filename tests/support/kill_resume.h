@@ -20,12 +20,9 @@
 #include <thread>
 #include <vector>
 
-namespace bpm::testing {
+#include "file_text.h"
 
-inline std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+namespace bpm::testing {
 
 // Starts `bpmcal args` in `dir` (stdout/stderr to dir/log_<tag>.txt); returns its pid.
 inline pid_t StartBpmcal(const std::string& args, const std::filesystem::path& dir,
