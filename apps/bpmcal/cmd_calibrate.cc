@@ -29,7 +29,7 @@ struct CalibrateArgs {
   std::string config, block, out, start_bonds, fit = "auto", start_scale, force_unit;
   int global = -1, max_iterations = 0, threads = 0;
   double speed_factor = 0.0;
-  double probe_diameter_mm = 4.0, span_mm = 12.0;  // the punch's and the bend's fixtures
+  bpmcal::FixtureArgs fixtures;  // --probe-diameter, --span: the punch's and the bend's
   bool no_profiles = false, polish = false;
   std::string strategy;
   std::uint64_t seed = 1;
@@ -62,19 +62,13 @@ std::vector<bpm::DataArgument> DataArguments(const CalibrateArgs& a, const CLI::
     has_punch = has_punch || out.back().kind == bpm::TextureTestKind::kPunch;
     has_bend = has_bend || out.back().kind == bpm::TextureTestKind::kBend;
   }
-  auto size = [&](const char* option, double mm, bool applies, const char* test) {
-    if (sub->get_option(option)->count() == 0) return;
-    if (!applies)
-      bpm::ThrowInput(std::string(option) + " applies to " + test + " data only (give it as --data " +
-                      test + ":FILE)");
-    bpmcal::CheckFixtureSizeMm(option, mm);
-  };
-  size("--probe-diameter", a.probe_diameter_mm, has_punch, "punch");
-  size("--span", a.span_mm, has_bend, "bend");
+  a.fixtures.Check(sub, has_punch, has_bend, [](const std::string& test) {
+    return test + " data only (give it as --data " + test + ":FILE)";
+  });
   punch->kind = bpm::TextureTestKind::kPunch;
-  punch->probe_diameter = a.probe_diameter_mm * 1e-3;
+  a.fixtures.ApplyTo(punch);
   bend->kind = bpm::TextureTestKind::kBend;
-  bend->span = a.span_mm * 1e-3;
+  a.fixtures.ApplyTo(bend);
   return out;
 }
 
@@ -105,10 +99,7 @@ void AddCalibrateCommand(CLI::App& app) {
                   "Texture-analyser export (TA.XT or Bluehill; required; repeat for a joint fit): "
                   "FILE is a uniaxial compression, punch:FILE a punch, bend:FILE a three-point "
                   "bend");
-  sub->add_option("--probe-diameter", a->probe_diameter_mm,
-                  "Punch data: the probe's diameter (mm; default 4, the TA.XT P/4)");
-  sub->add_option("--span", a->span_mm,
-                  "Bend data: distance between the two support lines (mm; default 12)");
+  a->fixtures.AddOptions(sub, "Punch data", "Bend data");
   sub->add_option("--config", a->config,
                   "TOML file: any of these options (key = value, long names without --, at the "
                   "top or under [calibrate]) and [calibration] and [compression] tables")

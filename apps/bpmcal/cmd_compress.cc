@@ -33,7 +33,7 @@ struct CompressArgs {
   bool rate_check = false;
   std::string taxt_export, reference;
   std::string test = "uniaxial";
-  double probe_diameter_mm = 4.0, span_mm = 12.0;
+  bpmcal::FixtureArgs fixtures;  // --probe-diameter, --span
   double noise_g = 0.0;
   std::uint64_t noise_seed = 1;
   bpmcal::CheckpointArgs checkpoint;
@@ -44,17 +44,11 @@ bpm::TextureTest TestFromArgs(const CompressArgs& a, const CLI::App* sub) {
   bpm::TextureTest t;
   if (!bpm::TextureTestFromName(a.test, &t.kind))
     bpm::ThrowInput("--test: expected uniaxial, punch or bend, got \"" + a.test + "\"");
-  auto size = [&](const char* option, double mm, bool applies, const char* test) {
-    if (sub->get_option(option)->count() == 0) return;
-    if (!applies)
-      bpm::ThrowInput(std::string(option) + " applies to --test " + test + " only (this is --test " +
-                      a.test + ")");
-    bpmcal::CheckFixtureSizeMm(option, mm);
-  };
-  size("--probe-diameter", a.probe_diameter_mm, t.kind == bpm::TextureTestKind::kPunch, "punch");
-  size("--span", a.span_mm, t.kind == bpm::TextureTestKind::kBend, "bend");
-  t.probe_diameter = a.probe_diameter_mm * 1e-3;
-  t.span = a.span_mm * 1e-3;
+  a.fixtures.Check(sub, t.kind == bpm::TextureTestKind::kPunch,
+                   t.kind == bpm::TextureTestKind::kBend, [&](const std::string& test) {
+                     return "--test " + test + " only (this is --test " + a.test + ")";
+                   });
+  a.fixtures.ApplyTo(&t);
   return t;
 }
 
@@ -79,10 +73,7 @@ void AddCompressCommand(CLI::App& app) {
   sub->add_option("--test", a->test,
                   "uniaxial (between plates, default) | punch (a flat-ended cylinder into the top "
                   "face's middle) | bend (three-point bending on two supports)");
-  sub->add_option("--probe-diameter", a->probe_diameter_mm,
-                  "Punch: the probe's diameter (mm; default 4, the TA.XT P/4)");
-  sub->add_option("--span", a->span_mm,
-                  "Bend: distance between the two support lines (mm; default 12)");
+  a->fixtures.AddOptions(sub, "Punch", "Bend");
   sub->add_option("--speed-factor", a->speed_factor, "Accelerated: platen speed multiplier");
   sub->add_option("--max-displacement", a->max_displacement_mm, "End after this platen travel (mm)");
   sub->add_flag("--rate-check", a->rate_check, "Accelerated: also run at half the speed and report "
