@@ -6,19 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
-#include <random>
 
 #include "calibration/block/block.h"
 #include "calibration/fit/calibrate.h"
 #include "paper/defaults.h"
+#include "../support/simulated_curves.h"
 
 namespace bpm {
 namespace {
 
-const Block& ShippedBlock() {
-  static const Block b = LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
-  return b;
-}
+using testing::Accelerated;
+using testing::Punch;
+using testing::ShippedBlock;
 
 BondParameters Hidden() {  // as bench_blind_recovery's
   BondParameters b = paper::Table1Bonds();
@@ -29,32 +28,17 @@ BondParameters Hidden() {  // as bench_blind_recovery's
   return b;
 }
 
-CompressionOptions Accelerated() {
-  CompressionOptions c;
-  c.method = CompressionMethod::kAccelerated;
-  c.speed_factor = 1200;
-  return c;
-}
-
 // The hidden block's curve of `test`, every sample x (1 + 0.01 N(0, 1)).
 ForceCurve NoisyHiddenCurve(const TextureTest& test, double max_displacement, std::uint64_t seed) {
-  CompressionOptions c = Accelerated();
-  c.test = test;
-  c.max_displacement = max_displacement;
-  const CompressionResult r = RunCompression(ShippedBlock(), Hidden(), c);
-  ForceCurve f{"hidden " + TextureTestName(test.kind), r.time_s, r.displacement_m, r.force_N, ""};
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  for (double& x : f.force_N) x *= 1.0 + 0.01 * n01(rng);
-  return f;
+  const ForceCurve f = testing::SimulatedCurve(Hidden(), test, max_displacement, "hidden");
+  return testing::WithForceNoise(f, 0.01, seed);
 }
 
 // From sigma_c x 2 and tau_c x 0.5 (a start at which even the uniaxial block fails in shear):
 // with a punch both strengths come back within 10 % and are reported determined; the uniaxial
 // curve alone reports tau_c as not determined.
 TEST(BlindRecovery, UniaxialAndPunchRecoverAWeakShearStrengthThatUniaxialAloneLeavesUndetermined) {
-  TextureTest punch;
-  punch.kind = TextureTestKind::kPunch;
+  const TextureTest punch = Punch();
   // The first fractures are near 0.55 mm (uniaxial) and 0.75 mm (punch).
   const ForceCurve uni = NoisyHiddenCurve(TextureTest{}, 1.0e-3, 1);
   const ForceCurve pun = NoisyHiddenCurve(punch, 1.2e-3, 2);

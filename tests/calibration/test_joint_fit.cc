@@ -14,37 +14,15 @@
 #include "calibration/fit/test_information.h"
 #include "paper/defaults.h"
 #include "util/error.h"
+#include "../support/simulated_curves.h"
 
 namespace bpm {
 namespace {
 
-const Block& ShippedBlock() {
-  static const Block b = LoadBlock(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/block_seed1.h5");
-  return b;
-}
-
-TextureTest Punch() {
-  TextureTest t;
-  t.kind = TextureTestKind::kPunch;
-  return t;
-}
-
-CompressionOptions Accelerated() {
-  CompressionOptions c;
-  c.method = CompressionMethod::kAccelerated;
-  c.speed_factor = 1200;
-  return c;
-}
-
-// The curve of `test` at `bonds` to `max_displacement`, as a measured curve.
-ForceCurve Simulated(const BondParameters& bonds, const TextureTest& test, double max_displacement) {
-  CompressionOptions c = Accelerated();
-  c.test = test;
-  c.max_displacement = max_displacement;
-  const CompressionResult r = RunCompression(ShippedBlock(), bonds, c);
-  return ForceCurve{"simulated " + TextureTestName(test.kind), r.time_s, r.displacement_m,
-                    r.force_N, ""};
-}
+using testing::Accelerated;
+using testing::Punch;
+using testing::ShippedBlock;
+using testing::SimulatedCurve;
 
 TEST(DataArgument, ABareFileIsUniaxialAndAPrefixNamesTheTest) {
   EXPECT_EQ(ParseDataArgument("a/b.txt").kind, TextureTestKind::kUniaxial);
@@ -79,8 +57,9 @@ TEST(JointObjective, EachCurveIsSimulatedWithItsOwnTest) {
   o.start = t1;
   o.fit = {BondParam::kNormalStiffness};
   o.compression = Accelerated();
-  const std::vector<TestCurve> curves = {{Simulated(t1, TextureTest{}, 0.6e-3), TextureTest{}},
-                                         {Simulated(t1, Punch(), 0.6e-3), Punch()}};
+  const std::vector<TestCurve> curves = {
+      {SimulatedCurve(t1, TextureTest{}, 0.6e-3), TextureTest{}},
+      {SimulatedCurve(t1, Punch(), 0.6e-3), Punch()}};
   CurveObjective obj(o, curves, ShippedBlock());
   ASSERT_EQ(obj.tests().size(), 2u);
   Eigen::VectorXd r;
@@ -101,7 +80,8 @@ TEST(JointObjective, EveryCurveWeighsTheSameWhateverItsPeakAndLength) {
   o.fit = {BondParam::kNormalStiffness};
   o.compression = Accelerated();
   o.post_peak_weight = 1.0;
-  ForceCurve uni = Simulated(t1, TextureTest{}, 1.6e-3), punch = Simulated(t1, Punch(), 0.5e-3);
+  ForceCurve uni = SimulatedCurve(t1, TextureTest{}, 1.6e-3);
+  ForceCurve punch = SimulatedCurve(t1, Punch(), 0.5e-3);
   const double uni_peak = *std::max_element(uni.force_N.begin(), uni.force_N.end());
   const double punch_peak = *std::max_element(punch.force_N.begin(), punch.force_N.end());
   ASSERT_GT(uni_peak, 3.0 * punch_peak);
@@ -132,7 +112,8 @@ TEST(JointStagedFit, APunchTellsTheStrengthsApartThatUniaxialCompressionCannot) 
   o.compression = Accelerated();
   o.profiles = false;
   // Shorter curves than shipped keep the test fast: the first fractures are at 0.54 and 0.72 mm.
-  ForceCurve uni = Simulated(t1, TextureTest{}, 1.0e-3), punch = Simulated(t1, Punch(), 1.2e-3);
+  const ForceCurve uni = SimulatedCurve(t1, TextureTest{}, 1.0e-3);
+  const ForceCurve punch = SimulatedCurve(t1, Punch(), 1.2e-3);
   const CalibrationSummary joint = Calibrate(o, {{uni, TextureTest{}}, {punch, Punch()}}, ShippedBlock());
   ASSERT_EQ(joint.parameters.size(), 2u);
   EXPECT_NEAR(joint.fitted.critical_normal_stress / t1.critical_normal_stress, 1.0, 0.05)
