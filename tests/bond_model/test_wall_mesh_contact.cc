@@ -8,44 +8,16 @@
 
 #include "bond_model/laws/contact_law.h"
 #include "bond_model/step/simulation.h"
+#include "../support/granule_wall.h"
 
 namespace bpm {
 namespace {
 
-constexpr double kR = 1.1005e-3;  // m, the paper's granule
-constexpr double kRho = 1320.0, kE = 8.55e7, kNu = 0.25;
-constexpr double kEw = 1.3e9, kNuW = 0.43;  // PLA
-
-MaterialTable Materials(double e, double mu, double mu_r = 0.0,
-                        RollingModel rolling = RollingModel::kNone) {
-  MaterialTable t;
-  t.AddMaterial({"urea", kRho, kE, kNu});
-  t.AddMaterial({"pla", 1240.0, kEw, kNuW});
-  Interaction in;
-  in.material_a = "urea";
-  in.material_b = "urea";
-  in.restitution = e;
-  in.static_friction = mu;
-  in.rolling_friction = mu_r;
-  in.rolling_model = rolling;
-  t.SetInteraction(in);
-  in.material_b = "pla";
-  t.SetInteraction(in);
-  return t;
-}
-
-double WallHertz(double overlap) {
-  const double e_star = 1.0 / ((1 - kNu * kNu) / kE + (1 - kNuW * kNuW) / kEw);
-  return HertzNormalForce(e_star, kR, overlap);
-}
-
-Wall MeshWall(std::shared_ptr<TriMesh> mesh) {
-  Wall w;
-  w.type = WallType::kMesh;
-  w.material = 1;
-  w.mesh = std::move(mesh);
-  return w;
-}
+using testing::GranuleAndPlaMaterials;
+using testing::GranuleWallHertz;
+using testing::PlaMeshWall;
+using testing::StaticWallForce;
+constexpr double kR = testing::kGranuleRadius;  // m
 
 // The square [-a, a]^2 at z = 0, two triangles sharing the diagonal (-a,-a)-(a,a).
 std::shared_ptr<TriMesh> Square(double a) {
@@ -65,21 +37,6 @@ std::shared_ptr<TriMesh> Fan(double a, int n) {
   return m;
 }
 
-// Force on the wall after one (tiny) step of a sphere at rest at `centre`, gravity off.
-Vec3 StaticWallForce(const Wall& wall, const Vec3& centre) {
-  SimulationOptions o;
-  o.dt = 1e-12;
-  o.gravity = Vec3::Zero();
-  Simulation sim(Materials(0.5, 0.5), o);
-  ParticleSpec p;
-  p.radius = kR;
-  p.position = centre;
-  sim.AddParticle(p);
-  sim.AddWall(wall);
-  sim.Step();
-  return sim.wall_loads()[0].force;
-}
-
 constexpr double kDelta = 1e-6;  // m, overlap of the resting sphere
 
 void ExpectOnePlaneContact(const Wall& mesh, const Vec3& xy, const char* where) {
@@ -88,7 +45,7 @@ void ExpectOnePlaneContact(const Wall& mesh, const Vec3& xy, const char* where) 
   plane_wall.material = 1;
   const Vec3 plane = StaticWallForce(plane_wall, centre);
   const Vec3 f = StaticWallForce(mesh, centre);
-  EXPECT_NEAR(plane.z(), -WallHertz(kDelta), 1e-6 * WallHertz(kDelta));
+  EXPECT_NEAR(plane.z(), -GranuleWallHertz(kDelta), 1e-6 * GranuleWallHertz(kDelta));
   EXPECT_NEAR((f - plane).norm(), 0.0, 1e-9 * plane.norm())
       << where << ": mesh force " << f.transpose() << " vs plane " << plane.transpose() << " ("
       << f.norm() / plane.norm() << " contacts)";
@@ -96,7 +53,7 @@ void ExpectOnePlaneContact(const Wall& mesh, const Vec3& xy, const char* where) 
 
 TEST(MeshContact, SphereOnTwoTriangleSquareGetsOneContactOnFaceDiagonalAndSharedVertex) {
   const double a = 5e-3;
-  const Wall square = MeshWall(Square(a));
+  const Wall square = PlaMeshWall(Square(a));
   ExpectOnePlaneContact(square, Vec3(0.3 * a, -0.4 * a, 0), "face interior");
   ExpectOnePlaneContact(square, Vec3(0.2 * a, 0.2 * a, 0), "on the shared diagonal edge");
   ExpectOnePlaneContact(square, Vec3(0.2 * a + 1e-6, 0.2 * a, 0), "1 um off the diagonal");
@@ -107,7 +64,7 @@ TEST(MeshContact, SphereOnTwoTriangleSquareGetsOneContactOnFaceDiagonalAndShared
 }
 
 TEST(MeshContact, SphereAboveTheCentreVertexOfATriangleFanGetsOneContact) {
-  ExpectOnePlaneContact(MeshWall(Fan(5e-3, 8)), Vec3::Zero(), "fan centre vertex");
+  ExpectOnePlaneContact(PlaMeshWall(Fan(5e-3, 8)), Vec3::Zero(), "fan centre vertex");
 }
 
 TEST(MeshContact, SphereNearTheCentreVertexOfATriangleFanGetsOneContact) {
@@ -117,7 +74,7 @@ TEST(MeshContact, SphereNearTheCentreVertexOfATriangleFanGetsOneContact) {
   // as extra contacts on a flat surface.
   const double patch = std::sqrt(2 * kR * kDelta);
   const double d = 0.2 * patch, phi = M_PI / 8;
-  ExpectOnePlaneContact(MeshWall(Fan(5e-3, 8)), Vec3(d * std::cos(phi), d * std::sin(phi), 0),
+  ExpectOnePlaneContact(PlaMeshWall(Fan(5e-3, 8)), Vec3(d * std::cos(phi), d * std::sin(phi), 0),
                         "near the fan centre vertex");
 }
 
@@ -130,8 +87,8 @@ TEST(MeshContact, SphereInAConcaveRightAngleCornerGetsTwoContacts) {
                  {0, -a, 2 * a}, {0, a, 2 * a}};                          // wall top edge
   m->triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 5}, {0, 5, 4}};
   const Vec3 centre(kR - kDelta, 0.1 * a, kR - kDelta);
-  const Vec3 f = StaticWallForce(MeshWall(m), centre);
-  const double fh = WallHertz(kDelta);
+  const Vec3 f = StaticWallForce(PlaMeshWall(m), centre);
+  const double fh = GranuleWallHertz(kDelta);
   EXPECT_NEAR(f.x(), -fh, 1e-6 * fh);  // the sphere pushes the wall towards -x ...
   EXPECT_NEAR(f.z(), -fh, 1e-6 * fh);  // ... and the floor towards -z
   EXPECT_NEAR(f.y(), 0.0, 1e-9 * fh);
@@ -148,12 +105,12 @@ TEST(MeshContact, SphereInAWideConcaveCornerGetsTwoContactsBeyondTheSmoothAngle)
   // The centre at the distance kR - kDelta from both planes, above the floor and the ramp faces.
   const double d = kR - kDelta;
   const Vec3 centre(-d * std::tan(M_PI / 8), 0.1 * a, d);
-  const Vec3 f = StaticWallForce(MeshWall(m), centre);
-  const double fh = WallHertz(kDelta);
+  const Vec3 f = StaticWallForce(PlaMeshWall(m), centre);
+  const double fh = GranuleWallHertz(kDelta);
   // floor: fh along -z; ramp (inward normal (-c, 0, c)): fh along (c, 0, -c)
   EXPECT_NEAR(f.x(), fh * c, 1e-6 * fh);
   EXPECT_NEAR(f.z(), -fh * (1 + c), 1e-6 * fh);
-  Wall off = MeshWall(m);
+  Wall off = PlaMeshWall(m);
   off.smooth_angle = 50 * M_PI / 180;  // taken for a facet of one smooth surface: one contact
   EXPECT_NEAR(StaticWallForce(off, centre).norm(), fh, 1e-6 * fh);
 }
@@ -182,7 +139,7 @@ std::shared_ptr<TriMesh> Rod(double a, int n, double len) {
 // the (x, z) plane) from the axis, its closest feature at the distance `feature` from the axis.
 double RodContactForce(bool convex, double smooth_angle, double angle, double feature,
                        double delta) {
-  Wall rod = MeshWall(Rod(1e-3, 48, 16e-3));
+  Wall rod = PlaMeshWall(Rod(1e-3, 48, 16e-3));
   rod.convex = convex;
   rod.smooth_angle = smooth_angle;
   const Vec3 dir(std::cos(angle), 0, std::sin(angle));
@@ -195,7 +152,7 @@ TEST(MeshContact, SphereOnAnEdgeOfAConvexFacetedRodGetsOneContactAsOnAFacet) {
   // contact's force again. A wall marked convex counts its closest point only; on any mesh
   // those hits lie behind the tangent plane of the closest one, and are dropped as part of it.
   const int n = 48;
-  const double delta = 20e-6, fh = WallHertz(delta), smooth = Wall{}.smooth_angle;
+  const double delta = 20e-6, fh = GranuleWallHertz(delta), smooth = Wall{}.smooth_angle;
   const double apothem = 1e-3 * std::cos(M_PI / n);
   const double edge = 2 * M_PI / n * 12;  // the top edge
   EXPECT_NEAR(RodContactForce(true, 0.0, M_PI / n, apothem, delta), fh, 1e-6 * fh);  // mid-facet
@@ -213,12 +170,12 @@ TEST(RotatingMesh, SphereOnATurntableRollsOnACircleAtTwoSeventhsOfTheTableSpeed)
   const double omega = 10.0, r0 = 0.01, mu = 0.5, g = 9.81, dt = 2e-6, t_end = 0.1;
   SimulationOptions o;
   o.dt = dt;
-  Simulation sim(Materials(0.41, mu), o);
+  Simulation sim(GranuleAndPlaMaterials(0.41, mu), o);
   ParticleSpec p;
   p.radius = kR;
   p.position = Vec3(r0, 0, kR);
   sim.AddParticle(p);
-  Wall table = MeshWall(Square(0.05));
+  Wall table = PlaMeshWall(Square(0.05));
   table.motion.rotation_axis = Vec3::UnitZ();
   table.motion.angular_speed = omega;
   sim.AddWall(table);
@@ -241,8 +198,8 @@ TEST(RotatingMesh, SphereOnATurntableRollsOnACircleAtTwoSeventhsOfTheTableSpeed)
 Simulation Conveyor(double mu, double mu_r, double speed) {
   SimulationOptions o;
   o.dt = 2e-6;
-  Simulation sim(Materials(0.02, mu, mu_r, mu_r > 0 ? RollingModel::kTypeA : RollingModel::kNone),
-                 o);
+  const RollingModel rolling = mu_r > 0 ? RollingModel::kTypeA : RollingModel::kNone;
+  Simulation sim(GranuleAndPlaMaterials(0.02, mu, mu_r, rolling), o);
   ParticleSpec p;
   p.radius = kR;
   p.position = Vec3(0, 0, kR);

@@ -14,33 +14,15 @@
 #include "bond_model/laws/contact_law.h"
 #include "bond_model/step/simulation.h"
 #include "discharge/geometry/wheel_geometry.h"
+#include "../support/granule_wall.h"
 
 namespace bpm {
 namespace {
 
-constexpr double kR = 1.1005e-3;  // m, the paper's granule
-constexpr double kE = 8.55e7, kNu = 0.25, kRho = 1320.0;
-constexpr double kEw = 1.3e9, kNuW = 0.43;  // the wheel's PLA
-
-MaterialTable Materials() {
-  MaterialTable t;
-  t.AddMaterial({"urea", kRho, kE, kNu});
-  t.AddMaterial({"pla", 1240.0, kEw, kNuW});
-  Interaction in;
-  in.material_a = "urea";
-  in.material_b = "pla";
-  in.restitution = 0.5;
-  in.static_friction = 0.5;
-  t.SetInteraction(in);
-  in.material_b = "urea";
-  t.SetInteraction(in);
-  return t;
-}
-
-double WallHertz(double overlap) {
-  const double e_star = 1.0 / ((1 - kNu * kNu) / kE + (1 - kNuW * kNuW) / kEw);
-  return HertzNormalForce(e_star, kR, overlap);
-}
+using testing::GranuleWallHertz;
+using testing::PlaMeshWall;
+using testing::StaticWallForce;
+constexpr double kR = testing::kGranuleRadius;  // m
 
 // The closest point of the mesh to p (brute force) and the way out of the solid there.
 struct SurfacePoint {
@@ -67,23 +49,10 @@ SurfacePoint ClosestOnMesh(const TriMesh& m, const Vec3& p) {
 // granule's overlap with the mesh (its radius less its distance to the closest facet).
 double ContactsCounted(const std::shared_ptr<const TriMesh>& mesh, const Vec3& centre,
                        double smooth_angle = Wall{}.smooth_angle) {
-  SimulationOptions o;
-  o.dt = 1e-12;
-  o.gravity = Vec3::Zero();
-  Simulation sim(Materials(), o);
-  ParticleSpec p;
-  p.radius = kR;
-  p.position = centre;
-  sim.AddParticle(p);
-  Wall w;
-  w.type = WallType::kMesh;
-  w.material = 1;
-  w.mesh = mesh;
+  Wall w = PlaMeshWall(mesh);
   w.smooth_angle = smooth_angle;
-  sim.AddWall(w);
-  sim.Step();
   const double overlap = kR - ClosestOnMesh(*mesh, centre).dist;
-  return sim.wall_loads()[0].force.norm() / WallHertz(overlap);
+  return StaticWallForce(w, centre).norm() / GranuleWallHertz(overlap);
 }
 
 struct Census {
