@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include "bond_model/io/hdf5_file.h"
+#include "bond_model/io/hdf5_io.h"
 #include "calibration/block/block.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -14,13 +16,13 @@
 namespace bpm {
 namespace {
 
-void WriteDoubleAttr(H5::H5Object& o, const std::string& name, const std::vector<double>& v) {
+void WriteDoubleAttr(const H5::H5Object& o, const std::string& name, const std::vector<double>& v) {
   const hsize_t n = v.size();
   H5::DataSpace space(1, &n);
   o.createAttribute(name, H5::PredType::NATIVE_DOUBLE, space).write(H5::PredType::NATIVE_DOUBLE, v.data());
 }
 
-void WriteStringAttr(H5::H5Object& o, const std::string& name, const std::string& v) {
+void WriteStringAttr(const H5::H5Object& o, const std::string& name, const std::string& v) {
   H5::StrType t(H5::PredType::C_S1, v.size() + 1);
   o.createAttribute(name, t, H5::DataSpace(H5S_SCALAR)).write(t, v.c_str());
 }
@@ -42,7 +44,7 @@ std::string ReadStringAttr(const H5::H5Object& o, const std::string& name) {
 }
 
 template <class T>
-void WriteMatrix(H5::H5File& f, const std::string& name, const T* data, hsize_t rows,
+void WriteMatrix(const H5::H5File& f, const std::string& name, const T* data, hsize_t rows,
                  hsize_t cols, const H5::PredType& type) {
   hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
@@ -54,10 +56,13 @@ void WriteMatrix(H5::H5File& f, const std::string& name, const T* data, hsize_t 
 
 }  // namespace
 
+// The file is closed explicitly inside the write: a close that fails (a full disk) is then an
+// error before the rename, not a destructor's message after it (hdf5_file.h).
 void SaveBlock(const Block& b, const std::string& path) {
+  h5::QuietErrors();
   WriteAtomically(path, [&](const std::filesystem::path& tmp) {
-    try {
-      H5::H5File f(tmp.string(), H5F_ACC_TRUNC);
+    H5Call(path, [&] {
+      h5::WritableFile f(tmp, H5F_ACC_TRUNC);
       WriteStringAttr(f, "format", "bpmcal-block");
       WriteStringAttr(f, "bpmcal_version", std::string(kVersion) + " " + kGitHash);
       const BlockOptions& o = b.options;
@@ -81,9 +86,8 @@ void SaveBlock(const Block& b, const std::string& path) {
       if (!b.bonds.empty())
         WriteMatrix(f, "bonds", bonds.data(), b.bonds.size(), 2, H5::PredType::NATIVE_INT);
       WriteStringAttr(f, "complete", "yes");
-    } catch (const H5::Exception& e) {
-      ThrowIo("cannot write block file " + path + ": " + e.getDetailMsg());
-    }
+      f.Close();
+    });
   });
 }
 

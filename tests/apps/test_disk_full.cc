@@ -122,4 +122,20 @@ TEST(DiskFull, ACheckpointThatCannotBeWrittenEndsTheRunAndStaysPartial) {
   EXPECT_FALSE(fs::exists(dir / "run" / "checkpoint" / "latest"));
 }
 
+TEST(DiskFull, BlockEndsWithTheErrorAndLeavesNoBlockFile) {
+  const fs::path dir = bpm::testing::FreshDir("disk_full_", "block");
+  std::string log;
+  // 40 granules settle in about 2 s; their block file has 5 kB. Before the explicit close, the
+  // run renamed a truncated file to b.h5 and then crashed (exit 139).
+  const int code =
+      RunWithFileSizeLimit("block --seed 1 --count 40 --threads 1 --out b.h5", dir, 4096, &log);
+  EXPECT_EQ(code, 1) << log;
+  EXPECT_NE(log.find("cannot write"), std::string::npos) << log;
+  EXPECT_NE(log.find("b.h5"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "b.h5")) << log;
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().rfind("b.h5", 0), std::string::npos)
+        << "left behind: " << e.path() << "\n" << log;
+}
+
 }  // namespace
