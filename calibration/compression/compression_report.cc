@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <ranges>
 #include <sstream>
 
 #include "bond_model/io/bond_table.h"
@@ -169,7 +168,10 @@ void WriteCompressionOutputs(const std::string& dir, const Block& block, const B
   for (const auto& plot : {svg, distance_svg})
     for (const auto& p : plot::PlotFiles(plot)) outputs.push_back(p);
   outputs.push_back(summary);
-  for (const auto& p : outputs | std::views::reverse) {  // summary.json first
+  // summary.json first. Reverse iterators, not std::views::reverse: clang 14 (the sanitizer
+  // build) cannot compile GCC 12's <ranges>.
+  for (auto it = outputs.rbegin(); it != outputs.rend(); ++it) {
+    const std::filesystem::path& p = *it;
     std::error_code ec;
     std::filesystem::remove(p, ec);
     if (ec) ThrowIo("cannot remove the earlier output " + p.string() + ": " + ec.message());
