@@ -33,14 +33,7 @@ html::Table AnovaTable(const Anova& a, const std::string& caption) {
     t.rows.push_back(
         {r.source, Sig(r.ss), std::to_string(r.df), Sig(r.ms), FText(r.f), PText(r.p), Stars(r.p)});
   };
-  row(a.model);
-  for (const auto& r : a.terms) row(r);
-  row(a.residual);
-  if (a.has_pure_error) {
-    row(a.lack_of_fit);
-    row(a.pure_error);
-  }
-  row(a.total);
+  for (const AnovaRow* r : a.Rows()) row(*r);
   return t;
 }
 

@@ -110,6 +110,15 @@ AnovaRow PureError(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y) {
   return row;
 }
 
+std::vector<const AnovaRow*> Anova::Rows() const {
+  std::vector<const AnovaRow*> rows{&model};
+  for (const AnovaRow& r : terms) rows.push_back(&r);
+  rows.push_back(&residual);
+  if (has_pure_error) rows.insert(rows.end(), {&lack_of_fit, &pure_error});
+  rows.push_back(&total);
+  return rows;
+}
+
 const AnovaRow* Anova::Find(const std::string& source) const {
   for (const AnovaRow* row : {&model, &residual, &lack_of_fit, &pure_error, &total}) {
     if (row->source == source) return row;

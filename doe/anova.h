@@ -67,6 +67,9 @@ struct Anova {
 
   // The row of a source by name ("Model", "X1*X3", "Lack of Fit" ...), or nullptr.
   const AnovaRow* Find(const std::string& source) const;
+  // The rows as the table prints them: model, terms, residual, lack of fit and pure error (when
+  // testable), total.
+  std::vector<const AnovaRow*> Rows() const;
 };
 
 // Fits the model and builds the table. coded: one row per run; y: the response. `where` prefixes

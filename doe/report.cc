@@ -62,14 +62,7 @@ std::string MarkdownAnova(const Anova& a) {
     md << "| " << r.source << " | " << Sig(r.ss) << " | " << r.df << " | " << Sig(r.ms) << " | "
        << FText(r.f) << " | " << PText(r.p) << " | " << Stars(r.p) << " |\n";
   };
-  row(a.model);
-  for (const auto& r : a.terms) row(r);
-  row(a.residual);
-  if (a.has_pure_error) {
-    row(a.lack_of_fit);
-    row(a.pure_error);
-  }
-  row(a.total);
+  for (const AnovaRow* r : a.Rows()) row(*r);
   const auto& s = a.stats;
   md << "\n| Std. dev. | Mean | C.V. % | R² | Adjusted R² | Predicted R² | Adeq precision | PRESS "
         "|\n"

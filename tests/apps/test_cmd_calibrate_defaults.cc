@@ -15,6 +15,7 @@
 
 #include "../support/cli_runner.h"
 #include "../support/file_text.h"
+#include "../support/short_curve.h"
 
 namespace {
 
@@ -29,21 +30,8 @@ int Count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// The shipped curve's header and its samples up to 0.7 mm.
 fs::path ShortCurve(const fs::path& dir) {
-  std::ifstream in(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/synthetic_table1_taxt.txt");
-  std::ofstream out(dir / "short_taxt.txt");
-  bool data = false;
-  for (std::string line; std::getline(in, line);) {
-    if (data) {
-      std::istringstream cells(line);
-      double force = 0, mm = 0;
-      if (cells >> force >> mm && mm > 0.7) break;
-    }
-    out << line << "\n";
-    data = data || line.rfind("Force (g)", 0) == 0;
-  }
-  return dir / "short_taxt.txt";
+  return bpm::testing::WriteShortShippedCurve(dir / "short_taxt.txt");
 }
 
 std::string Args(const fs::path& dir, const std::string& extra) {

@@ -25,6 +25,7 @@
 
 #include "../support/cli_runner.h"
 #include "../support/file_text.h"
+#include "../support/short_curve.h"
 
 namespace bpm::testing {
 namespace {
@@ -152,23 +153,10 @@ TEST_F(ReportInBrowser, DoeAnalysisReportRendersToANonBlankPage) {
   ExpectRendered(dir_ / "out <&>" / "report.html", "doe analyze");
 }
 
-// The shipped curve's header and its samples up to 0.7 mm (past its first fracture), so that the
-// calibration takes seconds, saved under a name with < & > in it.
+// The shipped curve cut at 0.7 mm (past its first fracture), so that the calibration takes
+// seconds, saved under a name with < & > in it.
 fs::path ShortCurve(const fs::path& dir) {
-  std::ifstream in(std::string(BPMCAL_SOURCE_DIR) + "/experiments_data/synthetic_table1_taxt.txt");
-  fs::path path = dir / "short <&> taxt.txt";
-  std::ofstream out(path);
-  bool data = false;
-  for (std::string line; std::getline(in, line);) {
-    if (data) {
-      std::istringstream cells(line);
-      double force = 0, mm = 0;
-      if (cells >> force >> mm && mm > 0.7) break;
-    }
-    out << line << "\n";
-    data = data || line.rfind("Force (g)", 0) == 0;
-  }
-  return path;
+  return bpm::testing::WriteShortShippedCurve(dir / "short <&> taxt.txt");
 }
 
 using bpm::testing::ReadAll;

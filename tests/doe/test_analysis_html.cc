@@ -31,10 +31,19 @@ std::size_t Count(const std::string& text, const std::string& what) {
 
 // The analysis of Y1 and Y2 from a copy of Table 4 in a folder named "doe <&> 'data'", written
 // once into that folder's out/; returns the folder.
+// The folder holding it is the test's own: ctest runs each test as a process of its own, several
+// at a time, and a shared folder would be emptied under another test's feet.
+const fs::path& Root() {
+  static const fs::path root =
+      fs::path(BPMCAL_TEST_TMP) /
+      ("analysis_html_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  return root;
+}
+
 const fs::path& AnalysisDir() {
   static const fs::path dir = [] {
-    fs::path d = fs::path(BPMCAL_TEST_TMP) / "doe <&> 'data'";
-    fs::remove_all(d);
+    fs::remove_all(Root());
+    fs::path d = Root() / "doe <&> 'data'";
     fs::create_directories(d);
     fs::copy_file(kData + "table4_box_behnken.csv", d / "table4.csv");
     AnalyzeOptions o;
@@ -54,11 +63,11 @@ TEST(AnalysisHtml, EscapesTheDataFileNameAndTheCommandLine) {
   const std::string html = Html();
   ASSERT_FALSE(html.empty());
   EXPECT_EQ(html.find("doe <&>"), std::string::npos);
-  EXPECT_NE(html.find("Data: " + std::string(BPMCAL_TEST_TMP) +
+  EXPECT_NE(html.find("Data: " + Root().string() +
                       "/doe &lt;&amp;&gt; &apos;data&apos;/table4.csv, 17 runs."),
             std::string::npos);
   // The command line shell-quoted (util/manifest.h ShellQuoted), then escaped.
-  EXPECT_NE(html.find("bpmcal doe analyze &apos;" + std::string(BPMCAL_TEST_TMP) +
+  EXPECT_NE(html.find("bpmcal doe analyze &apos;" + Root().string() +
                       "/doe &lt;&amp;&gt; &apos;\\&apos;&apos;data&apos;\\&apos;&apos;/table4.csv"
                       "&apos;</pre>"),
             std::string::npos)

@@ -21,7 +21,11 @@ const std::string kData = BPMCAL_SOURCE_DIR "/experiments_data/";
 // Writes the plots of Y1 once; returns the folder.
 const fs::path& PlotDir() {
   static const fs::path dir = [] {
-    const fs::path d = fs::path(BPMCAL_TEST_TMP) / "doe_surface_plots";
+    // The test's own folder: ctest runs each test as a process of its own, several at a time.
+    const fs::path d =
+        fs::path(BPMCAL_TEST_TMP) /
+        ("doe_surface_plots_" +
+         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(d);
     fs::create_directories(d);
     AnalyzeOptions o;
